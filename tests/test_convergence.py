@@ -17,9 +17,10 @@ def road():
 
 @pytest.mark.parametrize("case,valve9", [("I", "closed"), ("III", "closed"), ("IV", "closed"), ("IV", "open")])
 def test_halving_the_tolerances_changes_every_channel_little(road, case, valve9):
-    default = tr.SolverOptions()
-    half = tr.SolverOptions(rtol=default.rtol / 2, atol=default.atol / 2)
-    a = tr.simulate(None, road, 2.0, case=case, valve9=valve9, duration=20.0, solver=default)
+    a = tr.simulate(None, road, 2.0, case=case, valve9=valve9, duration=20.0)
+    used = a.meta["solver"]  # the method and tolerances the defaults resolve to for this model
+    assert used["method"] == ("ark4" if valve9 == "open" else "dopri5")
+    half = tr.SolverOptions(method=used["method"], rtol=used["rtol"] / 2, atol=used["atol"] / 2)
     b = tr.simulate(None, road, 2.0, case=case, valve9=valve9, duration=20.0, solver=half)
     checked = 0
     for name in a.channels:
@@ -33,6 +34,22 @@ def test_halving_the_tolerances_changes_every_channel_little(road, case, valve9)
         assert np.max(np.abs(x - y)) < 1e-2 * rms, name
     assert checked >= 12
     assert b.meta["solver"]["n_steps"] > a.meta["solver"]["n_steps"]
+
+
+@pytest.mark.parametrize("valve9", ["open", "3 mm"])
+def test_imex_and_explicit_methods_agree(road, valve9):
+    """Second implementation: the IMEX default (gas volumes and bristle implicit) against the
+    explicit Dormand-Prince at tight tolerance, pointwise on every channel."""
+    a = tr.simulate(None, road, 2.0, case="IV", valve9=valve9, duration=10.0)
+    b = tr.simulate(None, road, 2.0, case="IV", valve9=valve9, duration=10.0,
+                    solver=tr.SolverOptions(method="dopri5", rtol=1e-9, atol=1e-12))
+    assert a.meta["solver"]["method"] == "ark4" and b.meta["solver"]["method"] == "dopri5"
+    # the explicit method needs its step capped by the stiff transfer, the IMEX one does not
+    assert b.meta["solver"]["h_max"] < 2e-3 < a.meta["solver"]["h_max"]
+    for name in a.channels:
+        rms = math.sqrt(np.mean(b[name] ** 2))
+        if rms > 0:
+            assert np.max(np.abs(a[name] - b[name])) < 1e-2 * rms, name
 
 
 def sine_inputs(freq, amplitude, delay, duration, ramp=2.0, dt=1e-3):

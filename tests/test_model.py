@@ -214,12 +214,20 @@ def test_core_exposes_its_names():
     assert len(set(_core.CHANNELS)) == len(_core.CHANNELS)
 
 
-def test_valve9_open_caps_the_step_at_the_transfer_stability_limit():
+def test_valve9_open_caps_the_explicit_step_at_the_transfer_stability_limit():
     from tractor_ride.model import transfer_rate
 
     road = tr.road.iso8608("C", length=6.0, seed=4)
+    explicit = tr.SolverOptions(method="dopri5")
     closed = tr.simulate(None, road, 2.0, valve9="closed", duration=1.0, fs=50.0)
-    opened = tr.simulate(None, road, 2.0, valve9="open", duration=1.0, fs=50.0)
+    opened = tr.simulate(None, road, 2.0, valve9="open", duration=1.0, fs=50.0, solver=explicit)
+    imex = tr.simulate(None, road, 2.0, valve9="open", duration=1.0, fs=50.0)
+    # the default picks the explicit method with valve 9 closed and the IMEX one when open,
+    # which treats the transfer implicitly and needs no cap
+    assert closed.meta["solver"]["method"] == "dopri5" and closed.meta["solver"]["rtol"] == 5e-6
+    assert imex.meta["solver"]["method"] == "ark4" and imex.meta["solver"]["rtol"] == 1e-6
+    assert imex.meta["solver"]["h_max"] == tr.SolverOptions().h_max
+    assert imex.meta["solver"]["n_steps"] < opened.meta["solver"]["n_steps"]
     assert transfer_rate(build(None, valve9="closed")) == 0.0
     lam = transfer_rate(build(None, valve9="open"))
     assert 1000 < lam < 2500  # docs/model.md section 8: about 1600 1/s

@@ -154,7 +154,7 @@ def _expected(profile, v, wb, lead_in, t):
 def test_rear_wheel_delay_is_exact(v):
     wb = 2.188
     p = road.iso8608("D", length=60.0, seed=5)
-    wi = road.wheel_inputs(p, v, wb)
+    wi = road.wheel_inputs(p, v, wb, interpolation="linear")
     f, r = _expected(p, v, wb, 2.0, wi.time)
     assert np.allclose(wi.front, f, rtol=0, atol=1e-15)
     assert np.allclose(wi.rear, r, rtol=0, atol=1e-15)
@@ -164,6 +164,38 @@ def test_rear_wheel_delay_is_exact(v):
     wi = road.wheel_inputs(p, v, wb, dt=wb / v / m, contact_length=0.3)
     assert np.allclose(wi.rear[m:], wi.front[:-m], rtol=0, atol=1e-12)
     assert np.max(np.abs(wi.front)) > 0.01  # the road is not flat
+
+
+def test_spline_road_passes_the_points_and_is_smooth():
+    # a long-wave sine sampled at 50 mm: the spline between the points is exact to O(h^4), the
+    # straight lines only to h^2/8 |z''| (the linear interpolation error bound)
+    lam, a, dx = 2.0, 0.02, 0.05
+    x = np.arange(0.0, 40.0 + 1e-9, dx)
+    prof = road.Profile(x, a * np.sin(2 * np.pi * x / lam) * np.sin(np.pi * x / 40.0) ** 2)
+    exact = lambda s: a * np.sin(2 * np.pi * s / lam) * np.sin(np.pi * s / 40.0) ** 2  # noqa: E731
+    v, dt = 1.0, 1e-3
+    spline = road.wheel_inputs(prof, v, 0.0, dt=dt)
+    linear = road.wheel_inputs(prof, v, 0.0, dt=dt, interpolation="linear")
+    s = spline.time * v - 2.0
+    inside = (s > 1.0) & (s < 39.0)
+    err_spline = np.max(np.abs(spline.front[inside] - exact(s[inside])))
+    err_linear = np.max(np.abs(linear.front[inside] - exact(s[inside])))
+    curvature = a * (2 * np.pi / lam) ** 2 * 1.2
+    assert err_linear < dx ** 2 / 8 * curvature and err_linear > 0.1 * dx ** 2 / 8 * a * (2 * np.pi / lam) ** 2
+    assert err_spline < 1e-3 * err_linear
+    # at the points themselves both are the profile
+    on = np.isclose((s / dx) % 1.0, 0.0, atol=1e-9) & (s >= 0) & (s <= 40.0)
+    assert on.sum() > 100
+    assert np.allclose(spline.front[on], np.interp(s[on], x, prof.elevation), atol=1e-15)
+    # no kinks: the second difference of the spline road stays bounded where the straight
+    # lines jump in slope at every point
+    d2s = np.max(np.abs(np.diff(spline.front, 2))) / dt ** 2
+    d2l = np.max(np.abs(np.diff(linear.front, 2))) / dt ** 2
+    assert d2s < 1.2 * curvature * v ** 2 < d2l
+    # the ends join the flat lead-in and lead-out with zero slope
+    assert np.all(spline.front[s <= 0.0] == 0.0)
+    with pytest.raises(RoadError, match="interpolation"):
+        road.wheel_inputs(prof, v, 0.0, interpolation="akima")
 
 
 def test_wheel_inputs_start_end_and_duration():

@@ -76,41 +76,51 @@ class SolverOptions:
 
     Parameters
     ----------
-    method : {"dopri5", "rk4"}
-        Adaptive Dormand-Prince 5(4) with dense output, or fixed-step classical RK4.
-    rtol : float
-        Relative tolerance of the adaptive method [-].
-    atol : float
-        Absolute tolerance [m, m/s, rad, rad/s; gas volumes relative to their precharge volume].
+    method : {"auto", "dopri5", "ark4", "rk4"}
+        ``"dopri5"``: adaptive Dormand-Prince 5(4) with 4th-order dense output, explicit;
+        ``"ark4"``: adaptive IMEX Runge-Kutta ARK4(3)6L[2]SA (Kennedy & Carpenter 2003),
+        implicit (L-stable) on the gas volumes and the seal bristle, explicit on the rest;
+        ``"rk4"``: fixed-step classical RK4. ``"auto"`` (default) picks ``"ark4"`` for a model
+        with valve 9 open, whose oil transfer between the accumulators is stiff (rate
+        :func:`transfer_rate`, about 1600 1/s), and ``"dopri5"`` otherwise (docs/model.md,
+        section 8). The method a run used is in ``res.meta["solver"]["method"]``.
+    rtol : float, optional
+        Relative tolerance of the adaptive methods [-]; default the method's: 5e-6 for
+        ``"dopri5"``, 1e-6 for ``"ark4"`` (whose error estimate is of order 3), the two giving
+        the same accuracy on the case-IV runs.
+    atol : float, optional
+        Absolute tolerance [m, m/s, rad, rad/s; gas volumes relative to their precharge volume];
+        default rtol / 500.
     h : float
-        Fixed step of ``"rk4"`` or first step of ``"dopri5"`` [s]; 0 = automatic.
+        Fixed step of ``"rk4"`` or first step of the adaptive methods [s]; 0 = automatic.
     h_max : float
         Largest step [s].
     max_steps : int
         Work budget: the run fails beyond this many steps.
     """
 
-    method: str = "dopri5"
-    rtol: float = 5e-6
-    atol: float = 1e-8
+    method: str = "auto"
+    rtol: float | None = None
+    atol: float | None = None
     h: float = 0.0
     h_max: float = 0.02
     max_steps: int = 20_000_000
 
     def __post_init__(self):
-        if self.method not in ("dopri5", "rk4"):
-            raise ParameterError(f"solver method = {self.method!r}: allowed 'dopri5', 'rk4'")
+        if self.method not in ("auto", "dopri5", "ark4", "rk4"):
+            raise ParameterError(f"solver method = {self.method!r}: allowed 'auto', 'dopri5', 'ark4', 'rk4'")
         for name in ("rtol", "atol"):
             v = getattr(self, name)
-            if not (math.isfinite(v) and 0 < v < 1):
-                raise ParameterError(f"solver {name} = {v!r}: allowed (0, 1)")
+            if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v) and 0 < v < 1):
+                raise ParameterError(f"solver {name} = {v!r}: allowed (0, 1) or None (the method's default)")
         if self.method == "rk4" and not self.h > 0:
             raise ParameterError("solver h: the fixed-step method 'rk4' needs a step h > 0 [s]")
         if not (self.h >= 0 and self.h_max > 0 and self.max_steps > 0):
             raise ParameterError("solver h, h_max, max_steps must be >= 0, > 0 and > 0")
 
     def as_core(self, fs: float, duration: float) -> dict[str, float]:
-        return {"rtol": self.rtol, "atol": self.atol, "h": self.h, "h_max": self.h_max,
+        # 0 = the method's default, resolved in the core per model
+        return {"rtol": self.rtol or 0.0, "atol": self.atol or 0.0, "h": self.h, "h_max": self.h_max,
                 "max_steps": float(self.max_steps), "fs": fs, "duration": duration}
 
 
@@ -277,8 +287,9 @@ def transfer_rate(model: Assembled) -> float:
     With valve 9 open and the strut at rest, a pressure difference p_A - p_B relaxes through
     the series of orifices 5+6, 9 and 7+8, linear below the laminar transition:
     ``lambda = n p_s (1/V_A + 1/V_B) / (R_A q_tA + R_B q_tB + R_9 q_t9)`` (docs/model.md,
-    section 8). It is 0 when valve 9 is closed or the front suspension is off. The core caps
-    the largest step of the adaptive method at 2 / lambda (``res.meta["solver"]["h_max"]``).
+    section 8). It is 0 when valve 9 is closed or the front suspension is off. With valve 9
+    open the default solver treats the transfer implicitly (``"ark4"``); the explicit
+    ``"dopri5"`` has its largest step capped at 2 / lambda (``res.meta["solver"]["h_max"]``).
     """
     return float(model.core.transfer_rate())
 

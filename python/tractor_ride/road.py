@@ -23,6 +23,7 @@ import os
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
 from .errors import RoadError
 from .road_io import load_profile, load_track
@@ -153,23 +154,36 @@ def _positive(label, value, allow_zero=False):
     return v
 
 
-def _road_function(x, z, contact_length):
-    """Road elevation [m] at positions s [m]: linear between points, flat beyond the ends.
+def _road_function(x, z, contact_length, interpolation="spline"):
+    """Road elevation [m] at positions s [m] between the points (x, z), flat beyond the ends.
 
-    With a contact length c the moving average ``(1/c) int_{s-c/2}^{s+c/2} z(u) du`` of that
-    road, evaluated exactly from the antiderivative of the piecewise-linear elevation.
+    ``"spline"``: the cubic spline through the points with zero slope at both ends, twice
+    continuously differentiable, joining the flat lead-in and lead-out with a continuous slope;
+    ``"linear"``: straight lines between the points. With a contact length c the moving average
+    ``(1/c) int_{s-c/2}^{s+c/2} z(u) du`` of that road, evaluated exactly from its
+    antiderivative.
     """
-    if contact_length is None:
-        return lambda s: np.interp(s, x, z)
-    slope = np.diff(z) / np.diff(x)
-    cum = np.concatenate(([0.0], np.cumsum(0.5 * (z[1:] + z[:-1]) * np.diff(x))))
+    if interpolation == "spline":
+        spline = CubicSpline(x, z, bc_type="clamped")
+        if contact_length is None:
+            return lambda s: spline(np.clip(s, x[0], x[-1]))
+        prim = spline.antiderivative()
+
+        def inside(s):
+            return prim(np.clip(s, x[0], x[-1]))
+    else:
+        if contact_length is None:
+            return lambda s: np.interp(s, x, z)
+        slope = np.diff(z) / np.diff(x)
+        cum = np.concatenate(([0.0], np.cumsum(0.5 * (z[1:] + z[:-1]) * np.diff(x))))
+
+        def inside(s):
+            i = np.clip(np.searchsorted(x, s, side="right") - 1, 0, x.size - 2)
+            u = np.clip(s, x[0], x[-1]) - x[i]
+            return cum[i] + z[i] * u + 0.5 * slope[i] * u * u
 
     def antiderivative(s):
-        i = np.clip(np.searchsorted(x, s, side="right") - 1, 0, x.size - 2)
-        u = np.clip(s, x[0], x[-1]) - x[i]
-        inside = cum[i] + z[i] * u + 0.5 * slope[i] * u * u
-        return (inside + z[0] * np.minimum(s - x[0], 0.0)
-                + z[-1] * np.maximum(s - x[-1], 0.0))
+        return inside(s) + z[0] * np.minimum(s - x[0], 0.0) + z[-1] * np.maximum(s - x[-1], 0.0)
 
     half = 0.5 * contact_length
     return lambda s: (antiderivative(s + half) - antiderivative(s - half)) / contact_length
@@ -177,7 +191,8 @@ def _road_function(x, z, contact_length):
 
 def wheel_inputs(profile: Profile, speed: float, wheelbase: float, *, duration=None,
                  lead_in: float = 2.0, lead_out: float = 2.0, dt=None,
-                 contact_length=None, strip: str = "mean") -> WheelInputs:
+                 contact_length=None, strip: str = "mean",
+                 interpolation: str = "spline") -> WheelInputs:
     r"""Front and rear wheel elevations for a run over ``profile`` at ``speed``.
 
     The front wheel is at distance :math:`s_f(t) = v t - l_{in}` from the start of the profile
@@ -185,7 +200,8 @@ def wheel_inputs(profile: Profile, speed: float, wheelbase: float, *, duration=N
     by :math:`\tau = l / v` (paper eq. 1, :math:`q_f(t) = q_r(t + \tau)`). Before the profile
     the road is flat at its first elevation (lead-in), after it flat at its last (lead-out);
     all elevations are relative to the first, so at ``t = 0`` both wheels stand on flat road
-    at 0 and the run starts in the static equilibrium. Between points the road is linear.
+    at 0 and the run starts in the static equilibrium. Between points the road is the cubic
+    spline through them (``interpolation``).
 
     Parameters
     ----------
@@ -212,6 +228,13 @@ def wheel_inputs(profile: Profile, speed: float, wheelbase: float, *, duration=N
         function ``sin(pi n c) / (pi n c)`` at n = 1/c cycles/m); default none (point contact).
     strip : str
         ``"mean"``, ``"left"`` or ``"right"`` (a :class:`Track` only).
+    interpolation : {"spline", "linear"}
+        The road between the profile points. ``"spline"`` (default): the cubic spline through
+        them with zero slope at the ends, so that the elevation, its slope and its curvature
+        are continuous; the tyre damping force then has no jumps. ``"linear"``: straight
+        lines, whose kinks at every point make the wheel velocity jump (the integrator has to
+        resolve each, and they add content above the profile's sampling wavenumber);
+        docs/model.md, D17.
 
     Returns
     -------
@@ -230,6 +253,8 @@ def wheel_inputs(profile: Profile, speed: float, wheelbase: float, *, duration=N
     l_in = _positive("lead_in [m]", lead_in, allow_zero=True)
     l_out = _positive("lead_out [m]", lead_out, allow_zero=True)
     c = None if contact_length is None else _positive("contact_length [m]", contact_length)
+    if interpolation not in ("spline", "linear"):
+        raise RoadError(f"interpolation = {interpolation!r}: allowed 'spline', 'linear'")
     if isinstance(profile, Track):
         profile = profile.strip(strip) if strip != "mean" else profile
     elif strip != "mean":
@@ -256,12 +281,13 @@ def wheel_inputs(profile: Profile, speed: float, wheelbase: float, *, duration=N
     dt = _positive("dt [s]", dt)
     x = np.asarray(profile.distance) - profile.distance[0]
     z = np.asarray(profile.elevation) - profile.elevation[0]
-    road = _road_function(x, z, c)
+    road = _road_function(x, z, c, interpolation)
     t = np.arange(int(np.ceil(duration / dt * (1 - 1e-12))) + 3) * dt
     s_front = v * t - l_in
     front = road(s_front)
     rear = road(s_front - wb)
     meta = {"profile": profile.name, "source": profile.meta.get("source"), "lead_in": l_in,
-            "lead_out": l_out, "wheelbase": wb, "contact_length": c, "strip": strip}
+            "lead_out": l_out, "wheelbase": wb, "contact_length": c, "strip": strip,
+            "interpolation": interpolation}
     return WheelInputs(dt=float(dt), front=front, rear=rear, duration=float(duration),
                        speed=v, delay=wb / v, meta=meta)

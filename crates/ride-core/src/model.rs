@@ -11,7 +11,7 @@ use crate::config::{Config, ConfigError, Switches};
 use crate::fourbar::HitchPose;
 use crate::kinematics::*;
 use crate::road::RoadInput;
-use crate::strut::{evaluate as strut_eval, gas_energy, gas_volume, stop_energy, StrutState};
+use crate::strut::{evaluate as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stop_energy, StrutState};
 use crate::vec2::{dot, norm, scale, sub, V2};
 
 pub const NY: usize = 21;
@@ -520,6 +520,54 @@ impl Model {
         dy[Y_EF] = k.front_contact.v[0] - rate_f * y[Y_EF];
         dy[Y_ER] = k.rear_contact.v[0] - rate_r * y[Y_ER];
         Ok(f)
+    }
+
+    /// The states an IMEX method integrates implicitly: with the front suspension, the gas
+    /// volumes (the oil transfer through valve 9 relaxes at up to [`Model::transfer_rate`])
+    /// and, with LuGre friction, the bristle deflection (rate sigma0 |sdot| / g(sdot)).
+    pub fn implicit_states(&self) -> Vec<usize> {
+        let sw = self.cfg.sw;
+        let mut v = Vec::new();
+        if sw.front_suspension {
+            v.push(Y_VA);
+            v.push(Y_VB);
+            if sw.friction && sw.lugre {
+                v.push(Y_Z);
+            }
+        }
+        v
+    }
+
+    /// An IMEX stage (see `solver::OdeSystem::implicit_stage`): with the coordinates and
+    /// rates of `y` given, solve y_I = c + g f_I for the implicit states (entering as c), in
+    /// closed form for the bristle and by [`gas_volumes_implicit`] for the gas volumes, then
+    /// evaluate dy = f(t, y).
+    pub fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], road: &RoadInput, dy: &mut [f64]) -> Result<(), ModelError> {
+        let k = self.kin(y);
+        if k.hitch_failed {
+            return Err(self.hitch_error(y));
+        }
+        let sw = self.cfg.sw;
+        if sw.front_suspension {
+            let sdot = k.axle.v[1] - k.strut_top.v[1];
+            let p = &self.cfg.strut;
+            if sw.friction && sw.lugre {
+                y[Y_Z] = lugre_implicit(p, sdot, y[Y_Z], g);
+            }
+            match gas_volumes_implicit(p, sdot, y[Y_VA], y[Y_VB], g) {
+                Some((va, vb)) => {
+                    y[Y_VA] = va;
+                    y[Y_VB] = vb;
+                }
+                None => {
+                    return Err(ModelError {
+                        message: format!("no positive gas volumes solve the implicit stage (strut rate {sdot:.4} m/s)"),
+                        quantity: "accumulator_a_volume".into(),
+                    })
+                }
+            }
+        }
+        self.finish(t, y, road, &k, dy).map(|_| ())
     }
 
     /// Which of the NY states evolve in this configuration (the others stay at their

@@ -30,6 +30,13 @@ impl<'a> OdeSystem for Driven<'a> {
     fn state_name(&self, i: usize) -> String {
         STATE_NAMES.get(i).map(|s| s.to_string()).unwrap_or_else(|| format!("y[{i}]"))
     }
+    fn implicit_components(&self) -> Vec<usize> {
+        self.model.implicit_states()
+    }
+    #[inline]
+    fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], dy: &mut [f64]) -> Result<(), SolveError> {
+        self.model.implicit_stage(t, g, y, self.road, dy).map_err(|e| to_solve(t, e))
+    }
 }
 
 /// Solver settings of a run.
@@ -47,20 +54,50 @@ pub struct RunOptions {
     pub duration: f64,
 }
 
-/// The defaults of docs/model.md section 8 (the same as `tractor_ride.SolverOptions()`).
+/// Default relative tolerance of Dopri5 (docs/model.md section 8).
+pub const RTOL_DOPRI5: f64 = 5e-6;
+/// Default relative tolerance of Ark4: its error estimate is of the embedded 3rd-order solution,
+/// and at 1e-6 it matches the accuracy of Dopri5 at 5e-6 on the case-IV runs (docs/model.md
+/// section 8).
+pub const RTOL_ARK4: f64 = 1e-6;
+/// Default absolute tolerance as a fraction of the relative one.
+pub const ATOL_PER_RTOL: f64 = 1.0 / 500.0;
+
+/// The defaults of docs/model.md section 8 (the same as `tractor_ride.SolverOptions()`):
+/// method and tolerances chosen per model ([`resolve`]).
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { method: Method::Dopri5, rtol: 5e-6, atol: 1e-8, h: 0.0, h_max: 0.02, max_steps: 20_000_000, fs: 500.0, duration: 10.0 }
+        RunOptions { method: Method::Auto, rtol: 0.0, atol: 0.0, h: 0.0, h_max: 0.02, max_steps: 20_000_000, fs: 500.0, duration: 10.0 }
     }
 }
 
-/// Result of a run: output times, channels (channel-major), states (state-major), statistics.
+/// The options a run of `model` uses: `Method::Auto` becomes Ark4 when the model has a stiff
+/// oil transfer through valve 9 ([`Model::transfer_rate`] > 0) and Dopri5 otherwise; a
+/// tolerance <= 0 becomes the method's default ([`RTOL_DOPRI5`], [`RTOL_ARK4`],
+/// atol = rtol [`ATOL_PER_RTOL`]).
+pub fn resolve(model: &Model, o: &RunOptions) -> RunOptions {
+    let mut r = o.clone();
+    if r.method == Method::Auto {
+        r.method = if model.transfer_rate() > 0.0 { Method::Ark4 } else { Method::Dopri5 };
+    }
+    if !(r.rtol > 0.0) {
+        r.rtol = if r.method == Method::Ark4 { RTOL_ARK4 } else { RTOL_DOPRI5 };
+    }
+    if !(r.atol > 0.0) {
+        r.atol = r.rtol * ATOL_PER_RTOL;
+    }
+    r
+}
+
+/// Result of a run: output times, channels (channel-major), states (state-major), statistics
+/// and the options the run used ([`resolve`]d).
 #[derive(Clone, Debug)]
 pub struct RunResult {
     pub time: Vec<f64>,
     pub channels: Vec<f64>,
     pub states: Vec<f64>,
     pub stats: Stats,
+    pub options: RunOptions,
 }
 
 impl RunResult {
@@ -85,13 +122,14 @@ pub fn atol_vector(model: &Model, atol: f64) -> Vec<f64> {
     v
 }
 
-/// Largest step of a run: the requested one, capped for the adaptive method by the model's
-/// stability limit on the valve-9 transfer ([`Model::stable_step`]).
+/// Largest step of a run: the requested one, capped for the explicit adaptive method by the
+/// model's stability limit on the valve-9 transfer ([`Model::stable_step`]); the IMEX method
+/// treats that transfer implicitly and needs no cap.
 pub fn effective_h_max(model: &Model, o: &RunOptions) -> f64 {
     let h = if o.h_max > 0.0 { o.h_max } else { f64::INFINITY };
-    match o.method {
-        Method::Dopri5 => h.min(model.stable_step()),
-        Method::Rk4 => h,
+    match resolve(model, o).method {
+        Method::Dopri5 | Method::Auto => h.min(model.stable_step()),
+        Method::Rk4 | Method::Ark4 => h,
     }
 }
 
@@ -101,6 +139,7 @@ pub fn run(model: &Model, road: &RoadInput, o: &RunOptions) -> Result<RunResult,
 
 /// A run from the state `y0` (the static equilibrium for [`run`]).
 pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> Result<RunResult, SolveError> {
+    let o = &resolve(model, o);
     if y0.len() != NY {
         return Err(SolveError { message: format!("initial state has {} components, expected {NY}", y0.len()), time: 0.0, quantity: "initial_state".into() });
     }
@@ -141,7 +180,7 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
         k += 1;
         Ok(())
     })?;
-    Ok(RunResult { time: t_out, channels, states, stats })
+    Ok(RunResult { time: t_out, channels, states, stats, options: o.clone() })
 }
 
 /// Run many models over one road in parallel (rayon); each result independently.

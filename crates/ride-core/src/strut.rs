@@ -241,6 +241,68 @@ pub fn valve9_flow(p: &StrutParams, p_a: f64, p_b: f64, a1: f64, a2: f64) -> f64
     root
 }
 
+/// Slope dh/dq [Pa s/m^3] of the valve-9 loop residual h of [`valve9_flow`] at flow q; h is
+/// strictly decreasing, so the slope is negative (the flow rises with p_A - p_B:
+/// dq_9/dp_A = -1/(dh/dq)).
+#[inline]
+pub fn valve9_slope(p: &StrutParams, q: f64, a1: f64, a2: f64) -> f64 {
+    -(p.r_a * (2.0 * (a1 - q).abs() + p.qt_a) + p.r_b * (2.0 * (a2 - q).abs() + p.qt_b) + p.r_9 * (2.0 * q.abs() + p.qt_9))
+}
+
+/// Implicit stage of the LuGre bristle: z solving z = c + g dz/dt(sdot, z), with the bristle
+/// rate dz/dt = v - sigma0 |v| z / g(v) linear in z (see [`lugre_friction`]):
+/// z = (c + g v) / (1 + g sigma0 |v| / g(v)) [m], for a stage coefficient g = gamma h [s].
+#[inline]
+pub fn lugre_implicit(p: &StrutParams, sdot: f64, c: f64, g: f64) -> f64 {
+    if !p.friction {
+        return c;
+    }
+    (c + g * sdot) / (1.0 + g * p.sigma0 * sdot.abs() / stribeck(p, sdot))
+}
+
+/// Implicit stage of the accumulator gas volumes: (V_A, V_B) [m^3] solving
+/// V_A = c_A + g (q_9 - A_1 sdot), V_B = c_B + g (A_2 sdot - q_9), the volume rates of the run
+/// (dV_A/dt = -q_A, dV_B/dt = q_B), with q_9 the valve-9 flow at the pressures of V_A, V_B
+/// (eq. 8) and the strut rate sdot [m/s]. The sum V_A + V_B = c_A + c_B + g (A_2 - A_1) sdot
+/// is linear; what is left is one equation in V_A, strictly increasing (slope
+/// 1 - g n (p_A/V_A + p_B/V_B) / (dh/dq) > 1), solved by Newton's method safeguarded by
+/// bisection on (0, V_A + V_B) to 1e-12 of the total volume. `None` when the volumes admit no
+/// solution with both positive (a stage far outside the physical range).
+pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f64) -> Option<(f64, f64)> {
+    let a1 = p.a1 * sdot;
+    let a2 = p.a2 * sdot;
+    if !p.r_9.is_finite() {
+        let (va, vb) = (c_a - g * a1, c_b + g * a2);
+        return if va > 0.0 && vb > 0.0 { Some((va, vb)) } else { None };
+    }
+    let total = c_a + c_b + g * (a2 - a1);
+    if !(total > 0.0) {
+        return None;
+    }
+    let residual = |va: f64| -> (f64, f64) {
+        let vb = total - va;
+        let pa = gas_pressure(p.p_a0, p.v_a0, p.n, va);
+        let pb = gas_pressure(p.p_b0, p.v_b0, p.n, vb);
+        let q = valve9_flow(p, pa, pb, a1, a2);
+        let slope = 1.0 - g * p.n * (pa / va + pb / vb) / valve9_slope(p, q, a1, a2);
+        (va - c_a - g * (q - a1), slope)
+    };
+    let (mut lo, mut hi) = (0.0, total);
+    let tol = 1e-12 * total;
+    let mut x = c_a.clamp(0.05 * total, 0.95 * total);
+    for _ in 0..100 {
+        let (r, d) = residual(x);
+        let step = r / d;
+        if step.abs() <= tol {
+            return Some((x - step, total - x + step));
+        }
+        if r > 0.0 { hi = x } else { lo = x }
+        let next = x - step;
+        x = if next > lo && next < hi { next } else { 0.5 * (lo + hi) };
+    }
+    None
+}
+
 /// Evaluate the strut at compression `s` [m], rate `sdot` [m/s], gas volumes `v_a`, `v_b` [m^3]
 /// and LuGre bristle deflection `z` [m] (ignored by the Stribeck law).
 pub fn evaluate(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: f64) -> StrutState {
@@ -289,6 +351,39 @@ mod tests {
             let res = pa - pb + orifice_dp(p.r_a, p.qt_a, a1 - q) + orifice_dp(p.r_b, p.qt_b, a2 - q) - orifice_dp(p.r_9, p.qt_9, q);
             let scale = pa.abs() + pb.abs();
             assert!(res.abs() < 1e-9 * scale, "residual {res} at {pa} {pb} {sdot}");
+        }
+    }
+
+    #[test]
+    fn implicit_stages_solve_their_equations() {
+        for &a9 in &[0.0, std::f64::consts::PI * 0.003f64.powi(2) / 4.0, std::f64::consts::PI * 0.005f64.powi(2) / 4.0] {
+            let mut p = params(a9);
+            p.n = 1.4;
+            for &sdot in &[0.0, 1e-5, 0.03, -0.2, 0.6] {
+                for &(c_a, c_b) in &[(2.6e-4, 2.6e-4), (2.2e-4, 3.1e-4), (4.0e-4, 1.5e-4)] {
+                    for &g in &[1e-5, 1e-3, 0.05] {
+                        let (va, vb) = gas_volumes_implicit(&p, sdot, c_a, c_b, g).unwrap();
+                        let pa = gas_pressure(p.p_a0, p.v_a0, p.n, va);
+                        let pb = gas_pressure(p.p_b0, p.v_b0, p.n, vb);
+                        let st = evaluate(&p, 0.0, sdot, va, vb, 0.0);
+                        assert_eq!((st.p_a, st.p_b), (pa, pb));
+                        // V_A = c_A + g dV_A/dt, V_B = c_B + g dV_B/dt with the rates of the run
+                        let ra = va - c_a - g * (-st.q_a);
+                        let rb = vb - c_b - g * st.q_b;
+                        assert!(ra.abs() < 1e-11 * (c_a + c_b) && rb.abs() < 1e-11 * (c_a + c_b), "{a9} {sdot} {g}: {ra:e} {rb:e}");
+                    }
+                }
+            }
+        }
+        // no positive solution: refused, not NaN
+        assert!(gas_volumes_implicit(&params(0.0), 10.0, 1e-5, 2.6e-4, 1.0).is_none());
+        let p = params(0.0);
+        for &sdot in &[0.0, 1e-4, -0.05, 0.4] {
+            for &g in &[1e-6, 1e-3, 0.1] {
+                let z = lugre_implicit(&p, sdot, 1e-5, g);
+                let (_, dz) = lugre_friction(&p, sdot, z);
+                assert!((z - 1e-5 - g * dz).abs() < 1e-15, "{sdot} {g}");
+            }
         }
     }
 

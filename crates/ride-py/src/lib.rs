@@ -72,7 +72,9 @@ fn run_options(d: &HashMap<String, f64>, method: &str) -> PyResult<RunOptions> {
     o.method = match method {
         "dopri5" => Method::Dopri5,
         "rk4" => Method::Rk4,
-        m => return Err(PyValueError::new_err(format!("unknown method {m:?}; allowed 'dopri5', 'rk4'"))),
+        "ark4" => Method::Ark4,
+        "auto" => Method::Auto,
+        m => return Err(PyValueError::new_err(format!("unknown method {m:?}; allowed 'auto', 'dopri5', 'ark4', 'rk4'"))),
     };
     for (k, v) in d {
         match k.as_str() {
@@ -108,6 +110,9 @@ fn result_dict<'py>(py: Python<'py>, r: RunResult, h_max: f64) -> PyResult<Bound
     s.set_item("h_smallest", r.stats.h_smallest)?;
     s.set_item("h_largest", r.stats.h_largest)?;
     s.set_item("h_max", h_max)?;
+    s.set_item("method", r.options.method.name())?;
+    s.set_item("rtol", r.options.rtol)?;
+    s.set_item("atol", r.options.atol)?;
     d.set_item("stats", s)?;
     Ok(d)
 }

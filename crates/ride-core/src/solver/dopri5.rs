@@ -2,7 +2,7 @@
 //! controller and the 4th-order continuous extension described by Hairer, Norsett & Wanner,
 //! "Solving Ordinary Differential Equations I", 2nd ed., section II.5-II.6.
 
-use super::{check_finite, OdeSystem, Options, SolveError, Stats};
+use super::{check_finite, err_norm, initial_step, worst_component, OdeSystem, Options, SolveError, Stats};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -41,33 +41,6 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
-fn err_norm(err: &[f64], y0: &[f64], y1: &[f64], opts: &Options) -> f64 {
-    let mut s = 0.0;
-    for i in 0..err.len() {
-        let sc = opts.atol[i] + opts.rtol * y0[i].abs().max(y1[i].abs());
-        let e = err[i] / sc;
-        s += e * e;
-    }
-    (s / err.len() as f64).sqrt()
-}
-
-/// Initial step size (Hairer, Norsett & Wanner, II.4).
-fn initial_step<S: OdeSystem>(sys: &S, t0: f64, y0: &[f64], f0: &[f64], opts: &Options, stats: &mut Stats) -> Result<f64, SolveError> {
-    let n = y0.len();
-    let sc: Vec<f64> = (0..n).map(|i| opts.atol[i] + opts.rtol * y0[i].abs()).collect();
-    let d0 = (y0.iter().zip(&sc).map(|(y, s)| (y / s).powi(2)).sum::<f64>() / n as f64).sqrt();
-    let d1 = (f0.iter().zip(&sc).map(|(f, s)| (f / s).powi(2)).sum::<f64>() / n as f64).sqrt();
-    let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
-    h0 = h0.min(opts.h_max);
-    let y1: Vec<f64> = (0..n).map(|i| y0[i] + h0 * f0[i]).collect();
-    let mut f1 = vec![0.0; n];
-    sys.rhs(t0 + h0, &y1, &mut f1)?;
-    stats.n_rhs += 1;
-    let d2 = ((0..n).map(|i| ((f1[i] - f0[i]) / sc[i]).powi(2)).sum::<f64>() / n as f64).sqrt() / h0;
-    let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
-    Ok((100.0 * h0).min(h1).min(opts.h_max))
-}
-
 pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
@@ -97,7 +70,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
         output(t0, &y)?;
         next_out += 1;
     }
-    let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k1, opts, &mut stats)? };
+    let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k1, opts, 5, &mut stats)? };
     // Lund stabilisation beta = 0.08, the value Hairer recommends for more stability than 0.04;
     // on the tractor model it halves the rejected steps (benchmarks/simulate.py)
     let beta = 0.08;
@@ -183,18 +156,4 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
         }
     }
     Ok(stats)
-}
-
-fn worst_component<S: OdeSystem>(sys: &S, err: &[f64], y0: &[f64], y1: &[f64], opts: &Options) -> String {
-    let mut worst = 0usize;
-    let mut wv = -1.0;
-    for i in 0..err.len() {
-        let sc = opts.atol[i] + opts.rtol * y0[i].abs().max(y1[i].abs());
-        let v = (err[i] / sc).abs();
-        if v > wv {
-            wv = v;
-            worst = i;
-        }
-    }
-    sys.state_name(worst)
 }

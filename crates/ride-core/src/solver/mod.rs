@@ -7,7 +7,13 @@
 //! in the RMS norm. A step size below `h_min` (step underflow), a non-finite state or
 //! derivative, a failing physical check or exhausting `max_steps` stops the integration with a
 //! [`SolveError`] naming the time and the quantity; NaN is never returned.
+//!
+//! The IMEX method ([`Method::Ark4`]) integrates the components a system declares in
+//! [`OdeSystem::implicit_components`] implicitly and the others explicitly; the system solves
+//! its own implicit stage equations ([`OdeSystem::implicit_stage`]) to a precision far below
+//! any tolerance, so that the solver never iterates.
 
+pub mod ark4;
 pub mod dopri5;
 pub mod rk4;
 
@@ -23,6 +29,19 @@ pub trait OdeSystem {
     /// Name of state component i, for error messages.
     fn state_name(&self, i: usize) -> String {
         format!("y[{i}]")
+    }
+    /// The components an IMEX method treats implicitly (default: none, every component is
+    /// explicit).
+    fn implicit_components(&self) -> Vec<usize> {
+        Vec::new()
+    }
+    /// A stage of an IMEX method. On entry the explicit components of `y` hold their stage
+    /// values and the implicit components `I` hold the known part `c`; on exit `y_I` solves
+    /// `y_I = c + g f_I(t, y)` and `dy = f(t, y)` at the solved `y`. The default (no implicit
+    /// components) only evaluates `dy = f(t, y)`.
+    fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], dy: &mut [f64]) -> Result<(), SolveError> {
+        let _ = g;
+        self.rhs(t, y, dy)
     }
 }
 
@@ -45,6 +64,23 @@ pub enum Method {
     Dopri5,
     /// Classical 4th-order Runge-Kutta with fixed step and cubic Hermite output.
     Rk4,
+    /// Kennedy & Carpenter ARK4(3)6L[2]SA additive (IMEX) Runge-Kutta: explicit on the
+    /// non-stiff components, L-stable ESDIRK on the stiff ones; 3rd-order dense output.
+    Ark4,
+    /// Chosen by the caller for the system (the runs of `simulate` pick Ark4 for a model with a
+    /// stiff valve-9 transfer, Dopri5 otherwise); [`integrate`] refuses it unresolved.
+    Auto,
+}
+
+impl Method {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Dopri5 => "dopri5",
+            Method::Rk4 => "rk4",
+            Method::Ark4 => "ark4",
+            Method::Auto => "auto",
+        }
+    }
 }
 
 #[derive(Clone, Debug)]
@@ -81,6 +117,50 @@ pub(crate) fn check_finite<S: OdeSystem>(sys: &S, t: f64, v: &[f64], what: &str)
     Ok(())
 }
 
+/// Error norm of a step: RMS of err_i / (atol_i + rtol max(|y0_i|, |y1_i|)).
+pub(crate) fn err_norm(err: &[f64], y0: &[f64], y1: &[f64], opts: &Options) -> f64 {
+    let mut s = 0.0;
+    for i in 0..err.len() {
+        let sc = opts.atol[i] + opts.rtol * y0[i].abs().max(y1[i].abs());
+        let e = err[i] / sc;
+        s += e * e;
+    }
+    (s / err.len() as f64).sqrt()
+}
+
+/// Initial step size for a method whose error estimate is of order `order` (the local error
+/// of the embedded solution is O(h^order)) (Hairer, Norsett & Wanner, II.4).
+pub(crate) fn initial_step<S: OdeSystem>(sys: &S, t0: f64, y0: &[f64], f0: &[f64], opts: &Options, order: i32, stats: &mut Stats) -> Result<f64, SolveError> {
+    let n = y0.len();
+    let sc: Vec<f64> = (0..n).map(|i| opts.atol[i] + opts.rtol * y0[i].abs()).collect();
+    let d0 = (y0.iter().zip(&sc).map(|(y, s)| (y / s).powi(2)).sum::<f64>() / n as f64).sqrt();
+    let d1 = (f0.iter().zip(&sc).map(|(f, s)| (f / s).powi(2)).sum::<f64>() / n as f64).sqrt();
+    let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    h0 = h0.min(opts.h_max);
+    let y1: Vec<f64> = (0..n).map(|i| y0[i] + h0 * f0[i]).collect();
+    let mut f1 = vec![0.0; n];
+    sys.rhs(t0 + h0, &y1, &mut f1)?;
+    stats.n_rhs += 1;
+    let d2 = ((0..n).map(|i| ((f1[i] - f0[i]) / sc[i]).powi(2)).sum::<f64>() / n as f64).sqrt() / h0;
+    let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(1.0 / order as f64) };
+    Ok((100.0 * h0).min(h1).min(opts.h_max))
+}
+
+/// Name of the component with the largest normalised error (for step-underflow messages).
+pub(crate) fn worst_component<S: OdeSystem>(sys: &S, err: &[f64], y0: &[f64], y1: &[f64], opts: &Options) -> String {
+    let mut worst = 0usize;
+    let mut wv = -1.0;
+    for i in 0..err.len() {
+        let sc = opts.atol[i] + opts.rtol * y0[i].abs().max(y1[i].abs());
+        let v = (err[i] / sc).abs();
+        if v > wv {
+            wv = v;
+            worst = i;
+        }
+    }
+    sys.state_name(worst)
+}
+
 /// Integrate with the chosen method; `output` is called at each time of `t_out` (sorted, within
 /// [t0, t_end]).
 pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
@@ -95,6 +175,8 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     match opts.method {
         Method::Dopri5 => dopri5::integrate(sys, t0, y0, t_end, t_out, opts, output),
         Method::Rk4 => rk4::integrate(sys, t0, y0, t_end, t_out, opts, output),
+        Method::Ark4 => ark4::integrate(sys, t0, y0, t_end, t_out, opts, output),
+        Method::Auto => Err(SolveError { message: "method 'auto' must be resolved before integrating".into(), time: t0, quantity: "method".into() }),
     }
 }
 

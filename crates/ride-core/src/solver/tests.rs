@@ -79,3 +79,159 @@ fn step_underflow_is_an_error_not_nan() {
     let e = r.unwrap_err();
     assert!(e.time > 0.9 && e.time < 1.0001, "{e}");
 }
+
+// --- ARK4(3)6L[2]SA ---------------------------------------------------------------------------
+
+mod ark {
+    use super::super::ark4::{AE, AI, B, BI, C, D, STAGES};
+    use super::*;
+
+    fn dot(a: &[f64], b: &[f64]) -> f64 {
+        a.iter().zip(b).map(|(x, y)| x * y).sum()
+    }
+    fn mul(a: &[[f64; STAGES]; STAGES], v: &[f64]) -> Vec<f64> {
+        a.iter().map(|row| dot(row, v)).collect()
+    }
+    fn pw(v: &[f64], k: i32) -> Vec<f64> {
+        v.iter().map(|x| x.powi(k)).collect()
+    }
+    fn had(a: &[f64], b: &[f64]) -> Vec<f64> {
+        a.iter().zip(b).map(|(x, y)| x * y).collect()
+    }
+
+    #[test]
+    fn tableaus_satisfy_the_order_conditions() {
+        // the published rationals are rounded from irrational values: conditions hold to ~1e-12
+        let tol = 1e-11;
+        let one = vec![1.0; STAGES];
+        for a in [&AE, &AI] {
+            for i in 0..STAGES {
+                assert!((dot(&a[i], &one) - C[i]).abs() < tol, "row sum {i}");
+            }
+        }
+        // order 4 of each part and the coupling conditions of the pair (all combinations of the
+        // explicit and implicit tableau in the trees of order 3 and 4)
+        assert!((dot(&B, &one) - 1.0).abs() < tol);
+        assert!((dot(&B, &C) - 0.5).abs() < tol);
+        assert!((dot(&B, &pw(&C, 2)) - 1.0 / 3.0).abs() < tol);
+        assert!((dot(&B, &pw(&C, 3)) - 0.25).abs() < tol);
+        for a in [&AE, &AI] {
+            assert!((dot(&B, &mul(a, &C)) - 1.0 / 6.0).abs() < tol);
+            assert!((dot(&B, &had(&C, &mul(a, &C))) - 1.0 / 8.0).abs() < tol);
+            assert!((dot(&B, &mul(a, &pw(&C, 2))) - 1.0 / 12.0).abs() < tol);
+            for a2 in [&AE, &AI] {
+                assert!((dot(&B, &mul(a, &mul(a2, &C))) - 1.0 / 24.0).abs() < tol);
+            }
+        }
+        // embedded solution: order 3, and different from the main one
+        assert!((dot(&D, &one) - 1.0).abs() < tol);
+        assert!((dot(&D, &C) - 0.5).abs() < tol);
+        assert!((dot(&D, &pw(&C, 2)) - 1.0 / 3.0).abs() < tol);
+        for a in [&AE, &AI] {
+            assert!((dot(&D, &mul(a, &C)) - 1.0 / 6.0).abs() < tol);
+        }
+        assert!((dot(&D, &pw(&C, 3)) - 0.25).abs() > 1e-4);
+        // stiffly accurate, explicit first stage, L-stable diagonal
+        assert_eq!(AI[STAGES - 1], B);
+        assert!(AI[0].iter().all(|&x| x == 0.0));
+        // dense output: b_j(1) = b_j and order 3 for every theta
+        for th in [0.2, 0.5, 0.9, 1.0] {
+            let bt: Vec<f64> = BI.iter().map(|r| th * (r[0] + th * (r[1] + th * r[2]))).collect();
+            assert!((dot(&bt, &one) - th).abs() < tol);
+            assert!((dot(&bt, &C) - th * th / 2.0).abs() < tol);
+            assert!((dot(&bt, &pw(&C, 2)) - th.powi(3) / 3.0).abs() < tol);
+            for a in [&AE, &AI] {
+                assert!((dot(&bt, &mul(a, &C)) - th.powi(3) / 6.0).abs() < tol);
+            }
+        }
+        for j in 0..STAGES {
+            assert!((BI[j].iter().sum::<f64>() - B[j]).abs() < tol);
+        }
+    }
+
+    #[test]
+    fn ark4_error_follows_the_tolerance_and_is_fourth_order() {
+        let mut prev = f64::INFINITY;
+        let mut work = Vec::new();
+        for &rtol in &[1e-4, 1e-6, 1e-8] {
+            let (e, s) = max_error(Method::Ark4, rtol, 0.0);
+            assert!(e / rtol < 50.0, "error {e} at rtol {rtol}");
+            assert!(e < prev);
+            prev = e;
+            assert_eq!(s.n_rhs, 6 * s.n_steps - s.n_rejected + 2, "{s:?}");
+            work.push(s.n_accepted as f64);
+        }
+        // a 4th-order method: 100x tighter tolerance costs about 100^(1/4) = 3.2x the steps
+        let growth = work[2] / work[1];
+        assert!(growth > 2.0 && growth < 5.0, "steps {work:?}");
+    }
+
+    /// Prothero-Robinson component w' = -lambda (w - cos t) - sin t (exact w = cos t for any
+    /// lambda) beside an explicit oscillator u'' = -u; w is the implicit component.
+    struct Stiff {
+        lambda: f64,
+        imex: bool,
+    }
+
+    impl OdeSystem for Stiff {
+        fn dim(&self) -> usize {
+            3
+        }
+        fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), SolveError> {
+            dy[0] = y[1];
+            dy[1] = -y[0];
+            dy[2] = -self.lambda * (y[2] - t.cos()) - t.sin();
+            Ok(())
+        }
+        fn implicit_components(&self) -> Vec<usize> {
+            if self.imex { vec![2] } else { Vec::new() }
+        }
+        fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], dy: &mut [f64]) -> Result<(), SolveError> {
+            if self.imex {
+                y[2] = (y[2] + g * (self.lambda * t.cos() - t.sin())) / (1.0 + g * self.lambda);
+            }
+            self.rhs(t, y, dy)
+        }
+    }
+
+    fn stiff_run(method: Method, lambda: f64, imex: bool) -> (f64, Stats) {
+        let sys = Stiff { lambda, imex };
+        let t_out: Vec<f64> = (0..=500).map(|k| k as f64 * 0.02).collect();
+        let mut e: f64 = 0.0;
+        let o = Options { method, rtol: 1e-6, atol: vec![1e-9; 3], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 10_000_000 };
+        let s = integrate(&sys, 0.0, &[1.0, 0.0, 1.0], 10.0, &t_out, &o, |t, y| {
+            e = e.max((y[0] - t.cos()).abs()).max((y[2] - t.cos()).abs());
+            Ok(())
+        })
+        .unwrap();
+        (e, s)
+    }
+
+    #[test]
+    fn ark4_steps_do_not_grow_with_the_stiffness() {
+        let (e_soft, soft) = stiff_run(Method::Ark4, 1.0, true);
+        let (_, s4) = stiff_run(Method::Ark4, 1e4, true);
+        for &lambda in &[1e3, 1e6, 1e8] {
+            let (e, s) = stiff_run(Method::Ark4, lambda, true);
+            assert!(e < 1e-4, "lambda {lambda}: error {e}");
+            // bounded work: the stiff limit costs at most 3x the non-stiff run (the ESDIRK's
+            // stage order 2 shows on this problem as a larger error estimate), and it saturates
+            assert!(s.n_steps < 3 * soft.n_steps, "lambda {lambda}: {s:?} vs {soft:?}");
+            if lambda > 1e4 {
+                assert!((s.n_steps as f64) < 1.1 * s4.n_steps as f64, "lambda {lambda}: {s:?} vs {s4:?}");
+            }
+        }
+        assert!(e_soft < 1e-4);
+        // the same system fully explicit: the steps grow with lambda (stability, not accuracy)
+        let (_, explicit) = stiff_run(Method::Dopri5, 1e3, false);
+        let (_, imex) = stiff_run(Method::Ark4, 1e3, true);
+        assert!(explicit.n_steps > 5 * imex.n_steps, "{explicit:?} vs {imex:?}");
+    }
+
+    #[test]
+    fn auto_is_refused_by_the_integrator() {
+        let o = Options { method: Method::Auto, rtol: 1e-6, atol: vec![1e-9; 2], h0: 0.0, h_max: 1.0, h_min: 1e-14, max_steps: 100 };
+        let r = integrate(&Oscillator { w: 1.0 }, 0.0, &[1.0, 0.0], 1.0, &[], &o, |_, _| Ok(()));
+        assert!(r.unwrap_err().message.contains("auto"));
+    }
+}
