@@ -48,15 +48,15 @@ def main(argv=None):
 
     road = tr.road.track("synthetic-100m")
     p = tr.default_params()
-    solver = tr.SolverOptions()
-    print(f"machine: {os.cpu_count()} cores; default solver rtol={solver.rtol:g} atol={solver.atol:g}")
+    print(f"machine: {os.cpu_count()} cores; default solver (method and tolerances per model, "
+          f"docs/model.md section 8)")
     single = {}
     for valve9 in ("closed", "open"):
         sec, res = best_of(lambda: tr.simulate(p, road, 2.0, case="IV", valve9=valve9, duration=50.0), a.repeat)
         s = res.meta["solver"]
         single[valve9] = sec
         print(f"single run, case IV, valve 9 {valve9:6s}: {sec * 1e3:8.1f} ms per 50-s run "
-              f"({s['n_steps']} steps, {s['n_rejected']} rejected, {s['n_rhs']} rhs, "
+              f"({s['method']} rtol {s['rtol']:g}, {s['n_steps']} steps, {s['n_rejected']} rejected, {s['n_rhs']} rhs, "
               f"{sec / (s['n_rhs'] + res.time.size) * 1e9:.0f} ns per evaluation)")
 
     # batch: 256 runs with slightly different orifices so that no two are the same
@@ -80,7 +80,9 @@ def main(argv=None):
     f = ref.ode(inputs.dt, inputs.front, inputs.rear)
     T = a.scipy_seconds
     t0 = time.perf_counter()
-    sol = solve_ivp(f, (0.0, T), ref.initial_state(), method="RK45", rtol=solver.rtol, atol=solver.atol,
+    # the core's default for this (valve-closed) model: Dopri5 at rtol 5e-6, atol rtol/500; the
+    # same pair as scipy's RK45
+    sol = solve_ivp(f, (0.0, T), ref.initial_state(), method="RK45", rtol=5e-6, atol=1e-8,
                     t_eval=np.arange(0, T, 1 / 500.0))
     t_scipy = time.perf_counter() - t0
     t_core, res = best_of(lambda: tr.simulate(p, road, 2.0, case="IV", duration=T), a.repeat)

@@ -29,7 +29,10 @@ class CoreModel:
     def simulate(self, dt: float, front: npt.NDArray[np.float64], rear: npt.NDArray[np.float64],
                  options: Mapping[str, float], method: str,
                  y0: npt.NDArray[np.float64] | None = None) -> dict:
-        """Run from y0 (default the equilibrium); RuntimeError(message, time, quantity) on failure."""
+        """Run from y0 (default the equilibrium); RuntimeError(message, time, quantity) on failure.
+
+        method: "auto", "dopri5", "ark4" or "rk4"; options rtol/atol 0 = the method's default.
+        The result's "stats" carry the method and tolerances used."""
 
 def simulate_many(models: Sequence[CoreModel], dt: float, front: npt.NDArray[np.float64],
                   rear: npt.NDArray[np.float64], options: Mapping[str, float],
