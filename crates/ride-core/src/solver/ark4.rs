@@ -16,7 +16,7 @@
 //! coefficients).
 //! Six evaluations of f per step: stages 2-6 and f(y_{n+1}), the first stage of the next step.
 
-use super::{check_finite, err_norm, initial_step, worst_component, OdeSystem, Options, SolveError, Stats};
+use super::{begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
 
 pub const STAGES: usize = 6;
 pub const GAMMA: f64 = 0.25;
@@ -103,25 +103,10 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
         next_out += 1;
     }
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k[0], opts, 4, &mut stats)? };
-    // PI control with the Lund stabilisation of the Dormand-Prince code, exponents for an
-    // error estimate of order 4 (embedded order 3)
-    let beta = 0.08;
-    let expo1 = 0.25 - beta * 0.75;
-    let mut facold: f64 = 1e-4;
-    let mut last_rejected = false;
+    // the controller's exponents for an error estimate of order 4 (embedded order 3)
+    let mut control = PiController::new(4.0);
     while t < t_end {
-        if stats.n_steps >= opts.max_steps {
-            return Err(SolveError { message: format!("work budget of {} steps exhausted", opts.max_steps), time: t, quantity: "steps".into() });
-        }
-        let mut last = false;
-        if t + 1.01 * h >= t_end {
-            h = t_end - t;
-            last = true;
-        }
-        if h < opts.h_min * t.abs().max(1.0) {
-            return Err(SolveError { message: format!("step size {h:.3e} s underflow"), time: t, quantity: worst_component(sys, &err, &y, &y1, opts) });
-        }
-        stats.n_steps += 1;
+        let last = begin_step(sys, t, t_end, &mut h, opts, &mut stats, &err, &y, &y1)?;
         let mut stage_failed = None;
         for s in 1..STAGES {
             for i in 0..n {
@@ -169,10 +154,6 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
             let e = err_norm(&err, &y, &y1, opts);
             if e.is_finite() { e } else { 1e10 }
         };
-        let fac11 = e.powf(expo1);
-        let mut fac = fac11 / facold.powf(beta);
-        fac = (fac / 0.9).clamp(1.0 / 10.0, 1.0 / 0.2);
-        let hnew = h / fac;
         let accepted = e <= 1.0 && {
             check_finite(sys, t + h, &y1, "state")?;
             sys.rhs(t + h, &y1, &mut f1)?;
@@ -182,10 +163,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
             true
         };
         if accepted {
-            facold = e.max(1e-4);
-            stats.n_accepted += 1;
-            stats.h_smallest = stats.h_smallest.min(h);
-            stats.h_largest = stats.h_largest.max(h);
+            stats.accepted(h);
             let t_new = if last { t_end } else { t + h };
             while next_out < t_out.len() && t_out[next_out] <= t_new {
                 let to = t_out[next_out];
@@ -207,13 +185,10 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
             std::mem::swap(&mut k[0], &mut f1);
             std::mem::swap(&mut y, &mut y1);
             t = t_new;
-            let hn = if last_rejected { hnew.min(h) } else { hnew };
-            last_rejected = false;
-            h = hn.min(opts.h_max);
+            h = control.accept(e, h, opts.h_max);
         } else {
             stats.n_rejected += 1;
-            last_rejected = true;
-            h /= (fac11 / 0.9).clamp(1.0, 1.0 / 0.2);
+            h = control.reject(e, h);
         }
     }
     Ok(stats)

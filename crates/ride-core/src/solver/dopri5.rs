@@ -2,7 +2,7 @@
 //! controller and the 4th-order continuous extension described by Hairer, Norsett & Wanner,
 //! "Solving Ordinary Differential Equations I", 2nd ed., section II.5-II.6.
 
-use super::{check_finite, err_norm, initial_step, worst_component, OdeSystem, Options, SolveError, Stats};
+use super::{begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -71,25 +71,9 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
         next_out += 1;
     }
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k1, opts, 5, &mut stats)? };
-    // Lund stabilisation beta = 0.08, the value Hairer recommends for more stability than 0.04;
-    // on the tractor model it halves the rejected steps (benchmarks/simulate.py)
-    let beta = 0.08;
-    let expo1 = 0.2 - beta * 0.75;
-    let mut facold: f64 = 1e-4;
-    let mut last_rejected = false;
+    let mut control = PiController::new(5.0);
     while t < t_end {
-        if stats.n_steps >= opts.max_steps {
-            return Err(SolveError { message: format!("work budget of {} steps exhausted", opts.max_steps), time: t, quantity: "steps".into() });
-        }
-        let mut last = false;
-        if t + 1.01 * h >= t_end {
-            h = t_end - t;
-            last = true;
-        }
-        if h < opts.h_min * t.abs().max(1.0) {
-            return Err(SolveError { message: format!("step size {h:.3e} s underflow", ), time: t, quantity: worst_component(sys, &err, &y, &y1, opts) });
-        }
-        stats.n_steps += 1;
+        let last = begin_step(sys, t, t_end, &mut h, opts, &mut stats, &err, &y, &y1)?;
         for i in 0..n { yt[i] = y[i] + h * A21 * k1[i]; }
         sys.rhs(t + C2 * h, &yt, &mut k2)?;
         for i in 0..n { yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]); }
@@ -110,18 +94,11 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
         if !e.is_finite() {
             e = 1e10;
         }
-        let fac11 = e.powf(expo1);
-        let mut fac = fac11 / facold.powf(beta);
-        fac = (fac / 0.9).clamp(1.0 / 10.0, 1.0 / 0.2);
-        let hnew = h / fac;
         if e <= 1.0 {
-            facold = e.max(1e-4);
             check_finite(sys, t + h, &y1, "state")?;
             check_finite(sys, t + h, &k7, "derivative")?;
             sys.check(t + h, &y1)?;
-            stats.n_accepted += 1;
-            stats.h_smallest = stats.h_smallest.min(h);
-            stats.h_largest = stats.h_largest.max(h);
+            stats.accepted(h);
             // dense output coefficients
             for i in 0..n {
                 let ydiff = y1[i] - y[i];
@@ -146,13 +123,10 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
             std::mem::swap(&mut k1, &mut k7);
             std::mem::swap(&mut y, &mut y1);
             t = t_new;
-            let hn = if last_rejected { hnew.min(h) } else { hnew };
-            last_rejected = false;
-            h = hn.min(opts.h_max);
+            h = control.accept(e, h, opts.h_max);
         } else {
             stats.n_rejected += 1;
-            last_rejected = true;
-            h /= (fac11 / 0.9).min(1.0 / 0.2);
+            h = control.reject(e, h);
         }
     }
     Ok(stats)

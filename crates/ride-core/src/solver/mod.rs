@@ -146,6 +146,71 @@ pub(crate) fn initial_step<S: OdeSystem>(sys: &S, t0: f64, y0: &[f64], f0: &[f64
     Ok((100.0 * h0).min(h1).min(opts.h_max))
 }
 
+/// PI step-size control with the Lund stabilisation beta = 0.08 (Hairer, Norsett & Wanner I,
+/// section IV.2 and the DOPRI5 code: safety 0.9, step ratio within [0.2, 10]), for an error
+/// estimate of local order `order` (5 for Dopri5, 4 for Ark4). beta = 0.08 is the value Hairer
+/// recommends for more stability than 0.04; on the tractor model it halves the rejected steps
+/// of Dopri5 (benchmarks/simulate.py).
+pub(crate) struct PiController {
+    beta: f64,
+    expo1: f64,
+    facold: f64,
+    last_rejected: bool,
+}
+
+impl PiController {
+    pub(crate) fn new(order: f64) -> Self {
+        let beta = 0.08;
+        PiController { beta, expo1: 1.0 / order - 0.75 * beta, facold: 1e-4, last_rejected: false }
+    }
+
+    /// The step after an accepted step of size `h` with error norm `e` <= 1, at most `h_max`
+    /// (and not larger than `h` right after a rejection).
+    pub(crate) fn accept(&mut self, e: f64, h: f64, h_max: f64) -> f64 {
+        let fac = (e.powf(self.expo1) / self.facold.powf(self.beta) / 0.9).clamp(1.0 / 10.0, 1.0 / 0.2);
+        self.facold = e.max(1e-4);
+        let hnew = h / fac;
+        let hn = if self.last_rejected { hnew.min(h) } else { hnew };
+        self.last_rejected = false;
+        hn.min(h_max)
+    }
+
+    /// The step to retry with after a rejected step of size `h` with error norm `e` > 1.
+    pub(crate) fn reject(&mut self, e: f64, h: f64) -> f64 {
+        self.last_rejected = true;
+        h / (e.powf(self.expo1) / 0.9).min(1.0 / 0.2)
+    }
+}
+
+/// Start of an adaptive step from `t` with the proposed step `h`: enforces the work budget,
+/// shortens `h` to land on `t_end` (returns whether this is the last step) and fails on step
+/// underflow, naming the component with the largest error of the last attempt.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn begin_step<S: OdeSystem>(sys: &S, t: f64, t_end: f64, h: &mut f64, opts: &Options, stats: &mut Stats, err: &[f64], y: &[f64], y1: &[f64]) -> Result<bool, SolveError> {
+    if stats.n_steps >= opts.max_steps {
+        return Err(SolveError { message: format!("work budget of {} steps exhausted", opts.max_steps), time: t, quantity: "steps".into() });
+    }
+    let mut last = false;
+    if t + 1.01 * *h >= t_end {
+        *h = t_end - t;
+        last = true;
+    }
+    if *h < opts.h_min * t.abs().max(1.0) {
+        return Err(SolveError { message: format!("step size {:.3e} s underflow", *h), time: t, quantity: worst_component(sys, err, y, y1, opts) });
+    }
+    stats.n_steps += 1;
+    Ok(last)
+}
+
+impl Stats {
+    /// Count an accepted step of size `h`.
+    pub(crate) fn accepted(&mut self, h: f64) {
+        self.n_accepted += 1;
+        self.h_smallest = self.h_smallest.min(h);
+        self.h_largest = self.h_largest.max(h);
+    }
+}
+
 /// Name of the component with the largest normalised error (for step-underflow messages).
 pub(crate) fn worst_component<S: OdeSystem>(sys: &S, err: &[f64], y0: &[f64], y1: &[f64], opts: &Options) -> String {
     let mut worst = 0usize;
