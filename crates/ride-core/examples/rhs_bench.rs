@@ -28,14 +28,14 @@ fn main() {
     let dt: f64 = a[4].parse().unwrap();
     let road = RoadInput { front: Track::new(dt, read_vec(&a[2])), rear: Track::new(dt, read_vec(&a[3])) };
     let sw = Switches::case(&a[5]).unwrap();
-    let rtol: f64 = a.get(6).map(|s| s.parse().unwrap()).unwrap_or(1e-6);
+    let rtol: f64 = a.get(6).map(|s| s.parse().unwrap()).unwrap_or(0.0);
     let fs: f64 = a.get(7).map(|s| s.parse().unwrap()).unwrap_or(500.0);
     let model = Model::new(Config::new(&params, sw, 2.0).unwrap()).unwrap();
     if std::env::var("MICRO").is_ok() {
         micro(&model, &road);
         return;
     }
-    let o = RunOptions { rtol, atol: 1e-8, fs, duration: 50.0, ..Default::default() };
+    let o = RunOptions { rtol, fs, duration: 50.0, ..Default::default() };
     let n: usize = std::env::var("REPS").ok().and_then(|s| s.parse().ok()).unwrap_or(5);
     let t = Instant::now();
     let mut stats = None;
@@ -58,15 +58,30 @@ pub fn micro(model: &Model, road: &RoadInput) {
     let mut acc = 0.0;
     for k in 0..n {
         y[0] = k as f64 * 1e-9;
-        let kin = model.kinematics(&y).unwrap();
-        acc += kin.driver.r[1];
+        let kin = model.kinematics(std::hint::black_box(&y)).unwrap();
+        acc += std::hint::black_box(&kin).driver.r[1];
     }
     let tk = t.elapsed().as_secs_f64() / n as f64;
+    let kin0 = model.kinematics(&y).unwrap();
+    let t = Instant::now();
+    for k in 0..n {
+        let f = model.forces(0.5 + k as f64 * 1e-9, std::hint::black_box(&y), std::hint::black_box(&kin0), road);
+        acc += std::hint::black_box(&f).strut.force;
+    }
+    println!("forces {:.0} ns", t.elapsed().as_secs_f64() / n as f64 * 1e9);
+    let h = model.cfg.hitch;
+    let t = Instant::now();
+    for k in 0..n {
+        let p = h.pose(std::hint::black_box(1e-3 + k as f64 * 1e-12)).unwrap();
+        acc += std::hint::black_box(&p).implement.p[0];
+    }
+    println!("pose {:.0} ns", t.elapsed().as_secs_f64() / n as f64 * 1e9);
     let mut dy = [0.0; ride_core::model::NY];
     let t = Instant::now();
     for k in 0..n {
         y[0] = k as f64 * 1e-9;
-        model.rhs(0.5, &y, road, &mut dy).unwrap();
+        model.rhs(0.5, std::hint::black_box(&y), road, &mut dy).unwrap();
+        std::hint::black_box(&mut dy);
         acc += dy[9];
     }
     let tr = t.elapsed().as_secs_f64() / n as f64;

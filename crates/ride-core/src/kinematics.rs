@@ -5,7 +5,7 @@
 //! acceleration gamma = Jdot qdot, so that its acceleration is J qddot + gamma. Generalised forces
 //! follow as J^T f (virtual work), which keeps every force element energy-consistent.
 
-use crate::vec2::{add, perp, scale, V2};
+use crate::vec2::{add, dot, perp, scale, V2};
 
 /// Number of generalised coordinates: x_b, z_b, phi_b, z_e, z_c, phi_c, z_d, psi_1.
 pub const NQ: usize = 8;
@@ -38,6 +38,43 @@ pub struct Point {
     pub g: V2,
 }
 
+/// A point fixed in a frame, without its Jacobian: world position, velocity and the lever arm
+/// from the frame origin (world axes). A force element acting there adds to the frame's
+/// [`Wrench`] instead of carrying its own Jacobian rows.
+#[derive(Clone, Copy, Debug)]
+pub struct Loc {
+    pub r: V2,
+    pub v: V2,
+    pub arm: V2,
+}
+
+/// Resultant force `f` [N] and moment `m` [N m] (counter-clockwise) about a frame origin of
+/// forces acting at points of the frame.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Wrench {
+    pub f: V2,
+    pub m: f64,
+}
+
+impl Wrench {
+    /// Add the force `f` acting at lever arm `arm` from the origin.
+    #[inline(always)]
+    pub fn add(&mut self, arm: V2, f: V2) {
+        self.f = add(self.f, f);
+        self.m += dot(perp(arm), f);
+    }
+
+    /// Add the generalised force of the wrench on `frame` to `q`: a point at lever arm a has
+    /// the Jacobian J_o + perp(a) j_a, so the virtual work of a force F there is
+    /// (J_o^T F + j_a perp(a).F) qdot, summed to J_o^T f + j_a m.
+    #[inline(always)]
+    pub fn apply(&self, frame: &Frame, q: &mut Row) {
+        for i in 0..NQ {
+            q[i] += frame.o.j[0][i] * self.f[0] + frame.o.j[1][i] * self.f[1] + frame.ja[i] * self.m;
+        }
+    }
+}
+
 /// A rigid-body frame: a point (its origin) plus cos and sin `cs` of its counter-clockwise angle,
 /// the angular rate `w`, its Jacobian row `ja` and its convective angular acceleration `ga`.
 #[derive(Clone, Copy, Debug)]
@@ -67,6 +104,14 @@ impl Frame {
             j,
             g: add(add(self.o.g, scale(prp, self.ga)), scale(rp, -self.w * self.w)),
         }
+    }
+
+    /// The point fixed in this frame at local coordinates `p`, without its Jacobian.
+    #[inline(always)]
+    pub fn locate(&self, p: V2) -> Loc {
+        let (c, s) = self.cs;
+        let arm = [c * p[0] - s * p[1], s * p[0] + c * p[1]];
+        Loc { r: add(self.o.r, arm), v: add(self.o.v, scale(perp(arm), self.w)), arm }
     }
 
     /// A frame whose origin moves in this frame along a path of coordinate `k`: local position

@@ -10,6 +10,7 @@ pub mod config;
 pub mod fourbar;
 pub mod kinematics;
 pub mod linalg;
+pub mod mass;
 pub mod model;
 pub mod road;
 pub mod simulate;

@@ -10,6 +10,7 @@
 use crate::config::{Config, ConfigError, Switches};
 use crate::fourbar::HitchPose;
 use crate::kinematics::*;
+use crate::mass::TreeMass;
 use crate::road::RoadInput;
 use crate::strut::{evaluate as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stop_energy, StrutState};
 use crate::vec2::{dot, norm, scale, sub, V2};
@@ -67,16 +68,21 @@ pub struct Kin {
     pub chassis: Frame,
     pub axle: Point,
     pub strut_top: Point,
-    pub front_contact: Point,
-    pub rear_contact: Point,
+    /// Tyre contacts: located on the chassis (lever arms from its origin); the front one moves
+    /// vertically with the axle when the front suspension is on.
+    pub front_contact: Loc,
+    pub rear_contact: Loc,
     pub cabin: Frame,
     pub seat_point: Point,
     pub driver: Point,
-    pub mount_f_lo: Point,
-    pub mount_f_hi: Point,
-    pub mount_r_lo: Point,
-    pub mount_r_hi: Point,
-    pub hitch: Option<(Frame, Frame, Frame, Point, Point)>,
+    /// Silent-block ends: on the chassis (lo) and on the cabin (hi).
+    pub mount_f_lo: Loc,
+    pub mount_f_hi: Loc,
+    pub mount_r_lo: Loc,
+    pub mount_r_hi: Loc,
+    /// Lower link, upper link, implement, lift-rod point E on the lower link, lift-arm point F
+    /// on the chassis.
+    pub hitch: Option<(Frame, Frame, Frame, Point, Loc)>,
     pub hitch_failed: bool,
 }
 
@@ -175,19 +181,17 @@ impl Model {
         let qd = &y[NQ..2 * NQ];
         let chassis = chassis_frame(q, qd, [0.0, 0.0]);
         let hub = chassis.point(c.p_front_hub);
-        let fc = chassis.point(c.p_front_contact);
+        let fc = chassis.locate(c.p_front_contact);
         let (axle, front_contact) = if sw.front_suspension {
             let axle = guided_point(&hub, QZE, c.p_front_hub[1], q, qd);
             let mut contact = fc;
             contact.r[1] = axle.r[1] - (c.p_front_hub[1] - c.p_front_contact[1]);
             contact.v[1] = axle.v[1];
-            contact.j[1] = axle.j[1];
-            contact.g[1] = axle.g[1];
             (axle, contact)
         } else {
             (hub, fc)
         };
-        let rear_contact = chassis.point(c.p_rear_contact);
+        let rear_contact = chassis.locate(c.p_rear_contact);
         let cab_guide = chassis.point(c.p_cabin);
         let cabin = if sw.cabin_suspension {
             guided_frame(&cab_guide, QZC, QPHIC, c.p_cabin[1], 0.0, q, qd)
@@ -210,7 +214,7 @@ impl Model {
             let upper = mv(&pose.upper);
             let implement = mv(&pose.implement);
             let e = mv(&pose.e).o;
-            let f = chassis.point(c.p_lift_arm);
+            let f = chassis.locate(c.p_lift_arm);
             Some((lower, upper, implement, e, f))
         } else {
             None
@@ -224,10 +228,10 @@ impl Model {
             cabin,
             seat_point,
             driver,
-            mount_f_lo: chassis.point(c.p_mount_f_chassis),
-            mount_f_hi: cabin.point(c.p_mount_f_cabin),
-            mount_r_lo: chassis.point(c.p_mount_r_chassis),
-            mount_r_hi: cabin.point(c.p_mount_r_cabin),
+            mount_f_lo: chassis.locate(c.p_mount_f_chassis),
+            mount_f_hi: cabin.locate(c.p_mount_f_cabin),
+            mount_r_lo: chassis.locate(c.p_mount_r_chassis),
+            mount_r_hi: cabin.locate(c.p_mount_r_cabin),
             hitch,
             hitch_failed,
         }
@@ -251,6 +255,24 @@ impl Model {
         }
     }
 
+    /// The part of the mass matrix at state y that [`TreeMass`] assumes zero (leaf-leaf
+    /// products of the body rows), relative to the largest leaf diagonal, and the matrix itself
+    /// (row-major, 8 x 8).
+    pub fn mass_matrix(&self, y: &[f64]) -> Result<(f64, [[f64; NQ]; NQ]), ModelError> {
+        let k = self.kinematics(y)?;
+        let mut rows = Vec::new();
+        self.for_each_body(&k, |p, ang, mass, inertia| {
+            rows.push((mass, p.j[0]));
+            rows.push((mass, p.j[1]));
+            if let Some((ja, _)) = ang {
+                rows.push((inertia, *ja));
+            }
+        });
+        let f = Forces::default();
+        let (m, _) = self.assemble(&k, &f);
+        Ok((TreeMass::leaf_coupling_residual(&rows), m.dense()))
+    }
+
     /// Unit generalised-force directions of the elements at the design pose and gravity.
     fn solve_preloads(&mut self, k: &Kin) -> Result<(), ConfigError> {
         let c = &self.cfg;
@@ -264,18 +286,21 @@ impl Model {
         });
         // element directions (force of 1 N)
         let mut dirs: Vec<(&str, Row)> = Vec::new();
-        dirs.push(("tyre_front", *vertical(&k.front_contact)));
-        dirs.push(("tyre_rear", *vertical(&k.rear_contact)));
+        // the located points as full points (with Jacobians) at the design pose
+        let front_contact = if sw.front_suspension { k.axle } else { k.chassis.point(c.p_front_contact) };
+        dirs.push(("tyre_front", *vertical(&front_contact)));
+        dirs.push(("tyre_rear", *vertical(&k.chassis.point(c.p_rear_contact))));
         if sw.front_suspension {
             dirs.push(("strut", diff(vertical(&k.strut_top), vertical(&k.axle))));
         }
         if sw.cabin_suspension {
-            dirs.push(("mount_front", diff(vertical(&k.mount_f_hi), vertical(&k.mount_f_lo))));
-            dirs.push(("mount_rear", diff(vertical(&k.mount_r_hi), vertical(&k.mount_r_lo))));
+            let (ch, cb) = (&k.chassis, &k.cabin);
+            dirs.push(("mount_front", diff(vertical(&cb.point(c.p_mount_f_cabin)), vertical(&ch.point(c.p_mount_f_chassis)))));
+            dirs.push(("mount_rear", diff(vertical(&cb.point(c.p_mount_r_cabin)), vertical(&ch.point(c.p_mount_r_chassis)))));
         }
         dirs.push(("seat", diff(vertical(&k.driver), vertical(&k.seat_point))));
-        if let Some((_, _, _, e, f)) = &k.hitch {
-            dirs.push(("lift", lift_direction(e, f)));
+        if let Some((_, _, _, e, _)) = &k.hitch {
+            dirs.push(("lift", lift_direction(e, &k.chassis.point(c.p_lift_arm))));
         }
         // equations: every active coordinate except x_b (no horizontal static force exists)
         let rows: Vec<usize> = (0..NQ).filter(|&i| self.active[i] && i != QX).collect();
@@ -369,7 +394,7 @@ impl Model {
         let sw = c.sw;
         let d = self.design();
         let mut f = Forces::default();
-        let tyre = |contact: &Point, design: &Point, z: (f64, f64), f0: f64, kt: f64, ct: f64| -> f64 {
+        let tyre = |contact: &Loc, design: &Loc, z: (f64, f64), f0: f64, kt: f64, ct: f64| -> f64 {
             let defl = z.0 - (contact.r[1] - design.r[1]);
             let rate = z.1 - contact.v[1];
             let spring = f0 + kt * defl;
@@ -383,16 +408,19 @@ impl Model {
         f.tyre_rear = tyre(&k.rear_contact, &d.rear_contact, road.rear.eval(t), self.pre.tyre_rear, c.k_tr, c.c_tr);
         f.fx_front = -c.kx_f * y[Y_EF];
         f.fx_rear = -c.kx_r * y[Y_ER];
-        let spring = |lo: &Point, hi: &Point, lo0: &Point, hi0: &Point, f0: f64, ks: f64, cs: f64| -> f64 {
-            let s = (lo.r[1] - lo0.r[1]) - (hi.r[1] - hi0.r[1]);
-            let sd = lo.v[1] - hi.v[1];
+        // a vertical spring-damper between a lower and an upper end, given as (position,
+        // velocity) now and the positions at the design pose
+        let spring = |lo: (V2, V2), hi: (V2, V2), lo0: V2, hi0: V2, f0: f64, ks: f64, cs: f64| -> f64 {
+            let s = (lo.0[1] - lo0[1]) - (hi.0[1] - hi0[1]);
+            let sd = lo.1[1] - hi.1[1];
             f0 + ks * s + cs * sd
         };
         if sw.cabin_suspension {
-            f.mount_front = spring(&k.mount_f_lo, &k.mount_f_hi, &d.mount_f_lo, &d.mount_f_hi, self.pre.mount_front, c.k_mf, c.c_mf);
-            f.mount_rear = spring(&k.mount_r_lo, &k.mount_r_hi, &d.mount_r_lo, &d.mount_r_hi, self.pre.mount_rear, c.k_mr, c.c_mr);
+            let rv = |l: &Loc| (l.r, l.v);
+            f.mount_front = spring(rv(&k.mount_f_lo), rv(&k.mount_f_hi), d.mount_f_lo.r, d.mount_f_hi.r, self.pre.mount_front, c.k_mf, c.c_mf);
+            f.mount_rear = spring(rv(&k.mount_r_lo), rv(&k.mount_r_hi), d.mount_r_lo.r, d.mount_r_hi.r, self.pre.mount_rear, c.k_mr, c.c_mr);
         }
-        f.seat = spring(&k.seat_point, &k.driver, &d.seat_point, &d.driver, self.pre.seat, c.k_d, c.c_d);
+        f.seat = spring((k.seat_point.r, k.seat_point.v), (k.driver.r, k.driver.v), d.seat_point.r, d.driver.r, self.pre.seat, c.k_d, c.c_d);
         if sw.front_suspension {
             f.s = (k.axle.r[1] - d.axle.r[1]) - (k.strut_top.r[1] - d.strut_top.r[1]);
             f.sdot = k.axle.v[1] - k.strut_top.v[1];
@@ -408,35 +436,26 @@ impl Model {
         f
     }
 
-    /// Generalised forces of the elements and gravity, and the mass matrix (lower triangle) with
-    /// the convective terms moved to the right side. Returns (M, rhs).
+    /// Generalised forces of the elements and gravity with the convective terms moved to the
+    /// right side, and the mass matrix in its tree blocks ([`TreeMass`]). Returns (M, rhs).
     #[inline(always)]
-    fn assemble(&self, k: &Kin, f: &Forces) -> ([[f64; NQ]; NQ], [f64; NQ]) {
+    fn assemble(&self, k: &Kin, f: &Forces) -> (TreeMass, [f64; NQ]) {
         let c = &self.cfg;
         let sw = c.sw;
-        let mut m = [[0.0; NQ]; NQ];
+        let mut m = TreeMass::default();
         let mut r = [0.0; NQ];
         self.for_each_body(k, |p, ang, mass, inertia| {
+            m.add(mass, &p.j[0]);
+            m.add(mass, &p.j[1]);
+            let (gx, gz) = (mass * p.g[0], mass * (p.g[1] + c.g));
             for i in 0..NQ {
-                let (jx, jz) = (p.j[0][i], p.j[1][i]);
-                if jx == 0.0 && jz == 0.0 {
-                    continue;
-                }
-                r[i] -= mass * (jx * p.g[0] + jz * (p.g[1] + c.g));
-                // lower triangle only: the LDL^T solve reads m[i][l] for l <= i
-                for l in 0..=i {
-                    m[i][l] += mass * (jx * p.j[0][l] + jz * p.j[1][l]);
-                }
+                r[i] -= p.j[0][i] * gx + p.j[1][i] * gz;
             }
             if let Some((ja, ga)) = ang {
+                m.add(inertia, ja);
+                let ig = inertia * ga;
                 for i in 0..NQ {
-                    if ja[i] == 0.0 {
-                        continue;
-                    }
-                    r[i] -= inertia * ja[i] * ga;
-                    for l in 0..=i {
-                        m[i][l] += inertia * ja[i] * ja[l];
-                    }
+                    r[i] -= ja[i] * ig;
                 }
             }
         });
@@ -445,32 +464,44 @@ impl Model {
                 r[i] += s * row[i];
             }
         };
-        add_row(&k.front_contact.j[1], f.tyre_front);
-        add_row(&k.rear_contact.j[1], f.tyre_rear);
-        add_row(&k.front_contact.j[0], f.fx_front);
-        add_row(&k.rear_contact.j[0], f.fx_rear);
+        // forces at located points collect on the chassis and cabin wrenches
+        let mut on_chassis = Wrench::default();
+        let mut on_cabin = Wrench::default();
+        if sw.front_suspension {
+            // the contact moves vertically with the axle and horizontally with the chassis
+            add_row(&k.axle.j[1], f.tyre_front);
+            on_chassis.add(k.front_contact.arm, [f.fx_front, 0.0]);
+        } else {
+            on_chassis.add(k.front_contact.arm, [f.fx_front, f.tyre_front]);
+        }
+        on_chassis.add(k.rear_contact.arm, [f.fx_rear, f.tyre_rear]);
         if sw.front_suspension {
             add_row(&k.strut_top.j[1], f.strut.force);
             add_row(&k.axle.j[1], -f.strut.force);
         }
         if sw.cabin_suspension {
-            add_row(&k.mount_f_hi.j[1], f.mount_front);
-            add_row(&k.mount_f_lo.j[1], -f.mount_front);
-            add_row(&k.mount_r_hi.j[1], f.mount_rear);
-            add_row(&k.mount_r_lo.j[1], -f.mount_rear);
+            on_cabin.add(k.mount_f_hi.arm, [0.0, f.mount_front]);
+            on_chassis.add(k.mount_f_lo.arm, [0.0, -f.mount_front]);
+            on_cabin.add(k.mount_r_hi.arm, [0.0, f.mount_rear]);
+            on_chassis.add(k.mount_r_lo.arm, [0.0, -f.mount_rear]);
         }
         add_row(&k.driver.j[1], f.seat);
         add_row(&k.seat_point.j[1], -f.seat);
         if let Some((_, _, _, e, fp)) = &k.hitch {
-            add_row(&lift_direction(e, fp), f.lift);
+            // tension along F - E: +u on E (lower link), -u on F (chassis)
+            let d = sub(fp.r, e.r);
+            let u = scale(d, f.lift / norm(d));
+            add_row(&e.j[0], u[0]);
+            add_row(&e.j[1], u[1]);
+            on_chassis.add(fp.arm, [-u[0], -u[1]]);
+        }
+        on_chassis.apply(&k.chassis, &mut r);
+        if sw.cabin_suspension {
+            on_cabin.apply(&k.cabin, &mut r);
         }
         for i in 0..NQ {
             if !self.active[i] {
-                for l in 0..NQ {
-                    m[i][l] = 0.0;
-                    m[l][i] = 0.0;
-                }
-                m[i][i] = 1.0;
+                m.fix(i);
                 r[i] = 0.0;
             }
         }
@@ -497,8 +528,8 @@ impl Model {
     #[inline]
     fn finish(&self, t: f64, y: &[f64], road: &RoadInput, k: &Kin, dy: &mut [f64]) -> Result<Forces, ModelError> {
         let f = self.forces(t, y, k, road);
-        let (mut m, mut r) = self.assemble(k, &f);
-        if !crate::linalg::ldlt_solve(&mut m, &mut r) {
+        let (m, mut r) = self.assemble(k, &f);
+        if !m.solve(&mut r) {
             return Err(ModelError { message: "mass matrix is not positive definite".into(), quantity: "mass_matrix".into() });
         }
         dy[..NQ].copy_from_slice(&y[NQ..2 * NQ]);
@@ -709,12 +740,12 @@ impl Model {
         e += tyre(-(k.front_contact.r[1] - d.front_contact.r[1]), self.pre.tyre_front, c.k_tf);
         e += tyre(-(k.rear_contact.r[1] - d.rear_contact.r[1]), self.pre.tyre_rear, c.k_tr);
         e += 0.5 * c.kx_f * y[Y_EF] * y[Y_EF] + 0.5 * c.kx_r * y[Y_ER] * y[Y_ER];
-        let comp = |lo: &Point, hi: &Point, lo0: &Point, hi0: &Point| (lo.r[1] - lo0.r[1]) - (hi.r[1] - hi0.r[1]);
+        let comp = |lo: &Loc, hi: &Loc, lo0: &Loc, hi0: &Loc| (lo.r[1] - lo0.r[1]) - (hi.r[1] - hi0.r[1]);
         if sw.cabin_suspension {
             e += el(comp(&k.mount_f_lo, &k.mount_f_hi, &d.mount_f_lo, &d.mount_f_hi), self.pre.mount_front, c.k_mf);
             e += el(comp(&k.mount_r_lo, &k.mount_r_hi, &d.mount_r_lo, &d.mount_r_hi), self.pre.mount_rear, c.k_mr);
         }
-        e += el(comp(&k.seat_point, &k.driver, &d.seat_point, &d.driver), self.pre.seat, c.k_d);
+        e += el((k.seat_point.r[1] - d.seat_point.r[1]) - (k.driver.r[1] - d.driver.r[1]), self.pre.seat, c.k_d);
         if let (Some((_, _, _, ee, fp)), Some((_, _, _, e0, f0p))) = (&k.hitch, &d.hitch) {
             let dl = norm(sub(fp.r, ee.r)) - norm(sub(f0p.r, e0.r));
             e += el(dl, self.pre.lift, c.k_l);

@@ -1,0 +1,250 @@
+//! The mass matrix of the model's coordinates, stored and solved by its structure.
+//!
+//! The coordinates split into the base, the chassis coordinates x_b, z_b, phi_b (indices 0-2),
+//! and the leaves z_e, z_c, phi_c, z_d, psi_1 (indices 3-7). Every body's velocity depends on
+//! the base and on at most one leaf coordinate in a way that couples leaves: the axle, cabin
+//! and driver heights are absolute, the cabin pitch moves the driver only horizontally (a
+//! direction no other leaf moves it in), and the hitch angle moves the hitch bodies only. So
+//! the mass matrix M = sum_b (m_b J_b^T J_b + I_b j_b^T j_b) has no leaf-leaf entry off the
+//! diagonal:
+//!
+//! ```text
+//!     M = | K   B^T |     K: 3 x 3 base block, D: diagonal of the leaves,
+//!         | B   D   |     B: 5 x 3 leaf-base coupling.
+//! ```
+//!
+//! Eliminating the leaves first leaves no fill-in: with the Schur complement
+//! S = K - B^T D^-1 B, the solution of M x = r is x_base = S^-1 (r_base - B^T D^-1 r_leaf) and
+//! x_leaf = D^-1 (r_leaf - B x_base) (block Gaussian elimination; Golub & Van Loan, "Matrix
+//! Computations", 4th ed., section 3.2.10). It costs 5 divisions and a 3 x 3 Cholesky
+//! factorisation instead of an 8 x 8 one. [`TreeMass::leaf_coupling_residual`] measures the
+//! assumed zeros when a test assembles the full matrix next to it.
+
+use crate::kinematics::{Row, NQ};
+
+/// Number of base coordinates (the chassis: x_b, z_b, phi_b).
+pub const NB: usize = 3;
+/// Number of leaf coordinates.
+pub const NL: usize = NQ - NB;
+
+/// M in blocks: the base block `k` (lower triangle used), the leaf diagonal `d` and the
+/// leaf-base coupling `b` (row l: leaf l against the three base coordinates).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct TreeMass {
+    pub k: [[f64; NB]; NB],
+    pub d: [f64; NL],
+    pub b: [[f64; NB]; NL],
+}
+
+impl TreeMass {
+    /// Add the rank-one term w u u^T of a body's velocity row u (mass or inertia w), the
+    /// leaf-leaf products excepted.
+    #[inline(always)]
+    pub fn add(&mut self, w: f64, u: &Row) {
+        let wu = [w * u[0], w * u[1], w * u[2]];
+        for a in 0..NB {
+            for c in 0..=a {
+                self.k[a][c] += wu[a] * u[c];
+            }
+        }
+        for l in 0..NL {
+            let ul = u[NB + l];
+            if ul != 0.0 {
+                self.d[l] += w * ul * ul;
+                for a in 0..NB {
+                    self.b[l][a] += wu[a] * ul;
+                }
+            }
+        }
+    }
+
+    /// Make coordinate i (a leaf) inert: unit diagonal, no coupling.
+    pub fn fix(&mut self, i: usize) {
+        debug_assert!(i >= NB, "base coordinates are always active");
+        self.d[i - NB] = 1.0;
+        self.b[i - NB] = [0.0; NB];
+    }
+
+    /// The full symmetric matrix (for tests and diagnostics).
+    pub fn dense(&self) -> [[f64; NQ]; NQ] {
+        let mut m = [[0.0; NQ]; NQ];
+        for a in 0..NB {
+            for c in 0..=a {
+                m[a][c] = self.k[a][c];
+                m[c][a] = self.k[a][c];
+            }
+        }
+        for l in 0..NL {
+            m[NB + l][NB + l] = self.d[l];
+            for a in 0..NB {
+                m[NB + l][a] = self.b[l][a];
+                m[a][NB + l] = self.b[l][a];
+            }
+        }
+        m
+    }
+
+    /// Solve M x = r in place (r becomes x) by eliminating the leaves, then a Cholesky
+    /// factorisation of the 3 x 3 Schur complement; false if M is not positive definite (a
+    /// leaf diagonal or a pivot of the Schur complement is not positive).
+    #[inline]
+    pub fn solve(&self, r: &mut [f64; NQ]) -> bool {
+        let mut s = self.k;
+        let mut rb = [r[0], r[1], r[2]];
+        let mut dinv = [0.0; NL];
+        for l in 0..NL {
+            if !(self.d[l] > 0.0) {
+                return false;
+            }
+            let di = 1.0 / self.d[l];
+            dinv[l] = di;
+            let t = [self.b[l][0] * di, self.b[l][1] * di, self.b[l][2] * di];
+            for a in 0..NB {
+                for c in 0..=a {
+                    s[a][c] -= t[a] * self.b[l][c];
+                }
+                rb[a] -= t[a] * r[NB + l];
+            }
+        }
+        // Cholesky of the Schur complement S = L L^T, then L y = rb, L^T x = y
+        let l00 = s[0][0];
+        if !(l00 > 0.0) {
+            return false;
+        }
+        let l00 = l00.sqrt();
+        let l10 = s[1][0] / l00;
+        let l20 = s[2][0] / l00;
+        let p11 = s[1][1] - l10 * l10;
+        if !(p11 > 0.0) {
+            return false;
+        }
+        let l11 = p11.sqrt();
+        let l21 = (s[2][1] - l20 * l10) / l11;
+        let p22 = s[2][2] - l20 * l20 - l21 * l21;
+        if !(p22 > 0.0) {
+            return false;
+        }
+        let l22 = p22.sqrt();
+        let y0 = rb[0] / l00;
+        let y1 = (rb[1] - l10 * y0) / l11;
+        let y2 = (rb[2] - l20 * y0 - l21 * y1) / l22;
+        let x2 = y2 / l22;
+        let x1 = (y1 - l21 * x2) / l11;
+        let x0 = (y0 - l10 * x1 - l20 * x2) / l00;
+        r[0] = x0;
+        r[1] = x1;
+        r[2] = x2;
+        for l in 0..NL {
+            r[NB + l] = (r[NB + l] - self.b[l][0] * x0 - self.b[l][1] * x1 - self.b[l][2] * x2) * dinv[l];
+        }
+        true
+    }
+
+    /// Largest leaf-leaf product |w u_i u_j| (i != j leaves) over the rows `rows` relative to
+    /// the largest leaf diagonal: the part of M this structure drops. Zero for the model's
+    /// bodies; a test asserts it on random states.
+    pub fn leaf_coupling_residual(rows: &[(f64, Row)]) -> f64 {
+        let mut worst = 0.0f64;
+        let mut diag = [0.0f64; NL];
+        for (w, u) in rows {
+            for i in 0..NL {
+                diag[i] += w * u[NB + i] * u[NB + i];
+                for j in 0..i {
+                    worst = worst.max((w * u[NB + i] * u[NB + j]).abs());
+                }
+            }
+        }
+        let scale = diag.iter().fold(0.0f64, |a, b| a.max(*b));
+        if scale > 0.0 { worst / scale } else { worst }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::ldlt_solve;
+
+    /// Rows with the tree's structure: base entries and one leaf each.
+    fn rows(seed: u64) -> Vec<(f64, Row)> {
+        let mut x = seed;
+        let mut next = move || {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((x >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        let mut v = Vec::new();
+        for i in 0..NQ {
+            // a unit row for every coordinate keeps M positive definite
+            let mut u = [0.0; NQ];
+            u[i] = 1.0;
+            v.push((1.0 + next().abs() * 100.0, u));
+        }
+        for leaf in NB..NQ {
+            for _ in 0..3 {
+                let mut u = [0.0; NQ];
+                for a in 0..NB {
+                    u[a] = next();
+                }
+                u[leaf] = next();
+                v.push((10.0 + 50.0 * next().abs(), u));
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn solve_matches_a_dense_factorisation() {
+        for seed in 1..20 {
+            let rs = rows(seed);
+            assert_eq!(TreeMass::leaf_coupling_residual(&rs), 0.0);
+            let mut t = TreeMass::default();
+            let mut full = [[0.0; NQ]; NQ];
+            for (w, u) in &rs {
+                t.add(*w, u);
+                for i in 0..NQ {
+                    for j in 0..NQ {
+                        full[i][j] += w * u[i] * u[j];
+                    }
+                }
+            }
+            let dense = t.dense();
+            for i in 0..NQ {
+                for j in 0..NQ {
+                    assert!((dense[i][j] - full[i][j]).abs() <= 1e-12 * full[i][i].abs().max(1.0));
+                }
+            }
+            let r0: [f64; NQ] = core::array::from_fn(|i| (i as f64 + 0.3 * seed as f64).sin());
+            let mut x = r0;
+            assert!(t.solve(&mut x));
+            let mut y = r0;
+            let mut m = full;
+            assert!(ldlt_solve(&mut m, &mut y));
+            for i in 0..NQ {
+                assert!((x[i] - y[i]).abs() <= 1e-12 * y.iter().fold(0.0f64, |a, b| a.max(b.abs())), "{i}: {} vs {}", x[i], y[i]);
+            }
+            // residual of M x = r with the full matrix
+            for i in 0..NQ {
+                let mx: f64 = (0..NQ).map(|j| full[i][j] * x[j]).sum();
+                assert!((mx - r0[i]).abs() <= 1e-11);
+            }
+        }
+    }
+
+    #[test]
+    fn coupled_leaves_are_reported_and_indefinite_matrices_refused() {
+        let mut u = [0.0; NQ];
+        u[3] = 1.0;
+        u[5] = 2.0;
+        assert!(TreeMass::leaf_coupling_residual(&[(1.0, u)]) > 0.4);
+        let mut t = TreeMass::default();
+        let mut r = [1.0; NQ];
+        assert!(!t.solve(&mut r), "a zero matrix is not positive definite");
+        for i in 0..NQ {
+            let mut e = [0.0; NQ];
+            e[i] = 1.0;
+            t.add(1.0, &e);
+        }
+        t.b[0] = [2.0, 0.0, 0.0]; // |coupling| > sqrt(d k): indefinite
+        let mut r = [1.0; NQ];
+        assert!(!t.solve(&mut r));
+    }
+}
