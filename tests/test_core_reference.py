@@ -170,6 +170,28 @@ def test_rhs_random_states(name):
     assert worst <= RTOL
 
 
+@pytest.mark.parametrize("name", list(RHS_CONFIGS))
+def test_mass_matrix_structure(name):
+    """The core solves M qdd = Q by the tree structure of M (docs/model.md, section 7): no
+    entry between two leaf coordinates. Against the reference's T^T diag(m) T, with T the
+    exact Jacobian of the body coordinates with respect to the active ones."""
+    if "lugre" in name and not HAS_LUGRE:
+        pytest.skip("core without the LuGre switch")
+    core, ref, sw = _pair(**dict(RHS_CONFIGS[name]))
+    rng = np.random.default_rng(777 + len(name))
+    y0 = core.initial_state()
+    act = np.array(ref.active)
+    for _ in range(12):
+        y = _random_state(y0, sw, rng)
+        got = core.mass_matrix(y)
+        assert got["leaf_coupling"] == 0.0
+        T = ref._jacobian(ref._pose(y[:8]))
+        want = T.T @ np.diag(ref.Mdiag) @ T
+        m = got["matrix"][np.ix_(act, act)]
+        assert np.max(np.abs(m - want)) <= 1e-10 * np.max(np.abs(want))
+        assert np.allclose(m, m.T, rtol=0, atol=0)
+
+
 @pytest.mark.parametrize("case", ["I", "IV"])
 def test_rhs_tyre_lift_off(case):
     """Road far below the tyre (F_0 + k delta <= 0) and the clipped range (F_0 + k delta > 0
