@@ -61,7 +61,7 @@ pub const RTOL_DOPRI5: f64 = 5e-6;
 /// section 8).
 pub const RTOL_ARK4: f64 = 1e-6;
 /// Default absolute tolerance as a fraction of the relative one.
-pub const ATOL_PER_RTOL: f64 = 1.0 / 500.0;
+pub const ATOL_PER_RTOL: f64 = 1.0 / 50.0;
 
 /// The defaults of docs/model.md section 8 (the same as `tractor_ride.SolverOptions()`):
 /// method and tolerances chosen per model ([`resolve`]).

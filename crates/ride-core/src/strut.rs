@@ -170,8 +170,9 @@ pub fn valve9_flow(p: &StrutParams, p_a: f64, p_b: f64, a1: f64, a2: f64) -> f64
             + p.r_b * (2.0 * (a2 - q).abs() + p.qt_b)
             + p.r_9 * (2.0 * q.abs() + p.qt_9))
     };
-    let mut bp = [0.0, a1, a2];
-    bp.sort_by(|x, y| x.partial_cmp(y).unwrap());
+    // the three breakpoints in increasing order (a1 and a2 share the sign of sdot)
+    let (b_lo, b_hi) = if a1 <= a2 { (a1, a2) } else { (a2, a1) };
+    let bp = if b_lo >= 0.0 { [0.0, b_lo, b_hi] } else if b_hi <= 0.0 { [b_lo, b_hi, 0.0] } else { [b_lo, 0.0, b_hi] };
     // locate the piece: h decreasing, so the root lies after the last breakpoint with h >= 0
     let mut lo = f64::NEG_INFINITY;
     let mut hi = f64::INFINITY;
