@@ -571,8 +571,8 @@ impl Model {
 
     /// An IMEX stage (see `solver::OdeSystem::implicit_stage`): with the coordinates and
     /// rates of `y` given, solve y_I = c + g f_I for the implicit states (entering as c), in
-    /// closed form for the bristle and by [`gas_volumes_implicit`] for the gas volumes, then
-    /// evaluate dy = f(t, y).
+    /// closed form for the bristle and by [`gas_volumes_implicit`] for the gas volumes (started
+    /// from c + g dy, the predictor the solver passes in `dy`), then evaluate dy = f(t, y).
     pub fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], road: &RoadInput, dy: &mut [f64]) -> Result<(), ModelError> {
         let k = self.kin(y);
         if k.hitch_failed {
@@ -585,7 +585,9 @@ impl Model {
             if sw.friction && sw.lugre {
                 y[Y_Z] = lugre_implicit(p, sdot, y[Y_Z], g);
             }
-            match gas_volumes_implicit(p, sdot, y[Y_VA], y[Y_VB], g) {
+            // predictor: the known part plus g times the rate the solver passes in dy
+            let guess = y[Y_VA] + g * dy[Y_VA];
+            match gas_volumes_implicit(p, sdot, y[Y_VA], y[Y_VB], g, guess) {
                 Some((va, vb)) => {
                     y[Y_VA] = va;
                     y[Y_VB] = vb;

@@ -267,9 +267,10 @@ pub fn lugre_implicit(p: &StrutParams, sdot: f64, c: f64, g: f64) -> f64 {
 /// (eq. 8) and the strut rate sdot [m/s]. The sum V_A + V_B = c_A + c_B + g (A_2 - A_1) sdot
 /// is linear; what is left is one equation in V_A, strictly increasing (slope
 /// 1 - g n (p_A/V_A + p_B/V_B) / (dh/dq) > 1), solved by Newton's method safeguarded by
-/// bisection on (0, V_A + V_B) to 1e-12 of the total volume. `None` when the volumes admit no
+/// bisection on (0, V_A + V_B) to 1e-12 of the total volume, from `guess` (a predictor of V_A,
+/// e.g. from the previous stage's rates; NaN starts from c_A). `None` when the volumes admit no
 /// solution with both positive (a stage far outside the physical range).
-pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f64) -> Option<(f64, f64)> {
+pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f64, guess: f64) -> Option<(f64, f64)> {
     let a1 = p.a1 * sdot;
     let a2 = p.a2 * sdot;
     if !p.r_9.is_finite() {
@@ -290,7 +291,8 @@ pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f
     };
     let (mut lo, mut hi) = (0.0, total);
     let tol = 1e-12 * total;
-    let mut x = c_a.clamp(0.05 * total, 0.95 * total);
+    let start = if guess.is_finite() { guess } else { c_a };
+    let mut x = start.clamp(0.05 * total, 0.95 * total);
     for _ in 0..100 {
         let (r, d) = residual(x);
         let step = r / d;
@@ -363,7 +365,7 @@ mod tests {
             for &sdot in &[0.0, 1e-5, 0.03, -0.2, 0.6] {
                 for &(c_a, c_b) in &[(2.6e-4, 2.6e-4), (2.2e-4, 3.1e-4), (4.0e-4, 1.5e-4)] {
                     for &g in &[1e-5, 1e-3, 0.05] {
-                        let (va, vb) = gas_volumes_implicit(&p, sdot, c_a, c_b, g).unwrap();
+                        let (va, vb) = gas_volumes_implicit(&p, sdot, c_a, c_b, g, f64::NAN).unwrap();
                         let pa = gas_pressure(p.p_a0, p.v_a0, p.n, va);
                         let pb = gas_pressure(p.p_b0, p.v_b0, p.n, vb);
                         let st = evaluate(&p, 0.0, sdot, va, vb, 0.0);
@@ -372,12 +374,17 @@ mod tests {
                         let ra = va - c_a - g * (-st.q_a);
                         let rb = vb - c_b - g * st.q_b;
                         assert!(ra.abs() < 1e-11 * (c_a + c_b) && rb.abs() < 1e-11 * (c_a + c_b), "{a9} {sdot} {g}: {ra:e} {rb:e}");
+                        // any start, near or far, reaches the same solution
+                        for guess in [va * (1.0 + 1e-6), 0.5 * (c_a + c_b), -1.0, 1.0] {
+                            let (va2, vb2) = gas_volumes_implicit(&p, sdot, c_a, c_b, g, guess).unwrap();
+                            assert!((va2 - va).abs() < 1e-11 * (c_a + c_b) && (vb2 - vb).abs() < 1e-11 * (c_a + c_b), "start {guess}");
+                        }
                     }
                 }
             }
         }
         // no positive solution: refused, not NaN
-        assert!(gas_volumes_implicit(&params(0.0), 10.0, 1e-5, 2.6e-4, 1.0).is_none());
+        assert!(gas_volumes_implicit(&params(0.0), 10.0, 1e-5, 2.6e-4, 1.0, f64::NAN).is_none());
         let p = params(0.0);
         for &sdot in &[0.0, 1e-4, -0.05, 0.4] {
             for &g in &[1e-6, 1e-3, 0.1] {

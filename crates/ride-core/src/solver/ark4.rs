@@ -117,6 +117,9 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
                 }
                 yt[i] = y[i] + h * acc;
             }
+            // the previous stage's derivative is the predictor the system may start from
+            let (prev, cur) = k.split_at_mut(s);
+            cur[0].copy_from_slice(&prev[s - 1]);
             if let Err(e) = sys.implicit_stage(t + C[s] * h, GAMMA * h, &mut yt, &mut k[s]) {
                 stage_failed = Some(e);
                 break;
