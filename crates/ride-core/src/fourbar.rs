@@ -52,8 +52,6 @@ pub struct HitchPose {
     pub upper: RelPose,
     /// Implement CG pose; `th` is the implement attitude relative to its static attitude.
     pub implement: RelPose,
-    /// Lift-rod attachment E on the lower link.
-    pub e: RelPose,
     pub b: V2,
     pub d: V2,
     /// sin(theta_2 - theta_3): zero at a toggle (singular) position.
@@ -71,6 +69,13 @@ impl HitchGeometry {
             a, c, l_ab, l_ae, l_am: 0.5 * l_ab, l_cd, l_cm: 0.5 * l_cd, b_imp, d_imp, theta1_0,
             branch: 1.0, l_bd, beta_cs: (beta.cos(), beta.sin()), theta1_0_cs: (theta1_0.cos(), theta1_0.sin()),
         }
+    }
+
+    /// Lift-rod attachment E in the lower-link frame (origin at the link centre, axes of the
+    /// chassis at the static pose): (l_ae - l_am) along the static link direction.
+    pub fn e_on_lower(&self) -> V2 {
+        let (c, s) = self.theta1_0_cs;
+        [c * (self.l_ae - self.l_am), s * (self.l_ae - self.l_am)]
     }
 
     /// Position of D for lower-link angle theta1 on the given branch, or None if the loop cannot close.
@@ -159,7 +164,7 @@ impl HitchGeometry {
             dth: g3,
             ddth: h3,
         };
-        Some(HitchPose { lower: link(self.l_am), upper, implement, e: link(self.l_ae), b, d, transmission })
+        Some(HitchPose { lower: link(self.l_am), upper, implement, b, d, transmission })
     }
 }
 

@@ -82,7 +82,7 @@ pub struct Kin {
     pub mount_r_hi: Loc,
     /// Lower link, upper link, implement, lift-rod point E on the lower link, lift-arm point F
     /// on the chassis.
-    pub hitch: Option<(Frame, Frame, Frame, Point, Loc)>,
+    pub hitch: Option<(Frame, Frame, Frame, Loc, Loc)>,
     pub hitch_failed: bool,
 }
 
@@ -213,7 +213,7 @@ impl Model {
             let lower = mv(&pose.lower);
             let upper = mv(&pose.upper);
             let implement = mv(&pose.implement);
-            let e = mv(&pose.e).o;
+            let e = lower.locate(c.hitch.e_on_lower());
             let f = chassis.locate(c.p_lift_arm);
             Some((lower, upper, implement, e, f))
         } else {
@@ -299,8 +299,8 @@ impl Model {
             dirs.push(("mount_rear", diff(vertical(&cb.point(c.p_mount_r_cabin)), vertical(&ch.point(c.p_mount_r_chassis)))));
         }
         dirs.push(("seat", diff(vertical(&k.driver), vertical(&k.seat_point))));
-        if let Some((_, _, _, e, _)) = &k.hitch {
-            dirs.push(("lift", lift_direction(e, &k.chassis.point(c.p_lift_arm))));
+        if let Some((lower, _, _, _, _)) = &k.hitch {
+            dirs.push(("lift", lift_direction(&lower.point(c.hitch.e_on_lower()), &k.chassis.point(c.p_lift_arm))));
         }
         // equations: every active coordinate except x_b (no horizontal static force exists)
         let rows: Vec<usize> = (0..NQ).filter(|&i| self.active[i] && i != QX).collect();
@@ -487,12 +487,13 @@ impl Model {
         }
         add_row(&k.driver.j[1], f.seat);
         add_row(&k.seat_point.j[1], -f.seat);
-        if let Some((_, _, _, e, fp)) = &k.hitch {
+        if let Some((lower, _, _, e, fp)) = &k.hitch {
             // tension along F - E: +u on E (lower link), -u on F (chassis)
             let d = sub(fp.r, e.r);
             let u = scale(d, f.lift / norm(d));
-            add_row(&e.j[0], u[0]);
-            add_row(&e.j[1], u[1]);
+            let mut on_lower = Wrench::default();
+            on_lower.add(e.arm, u);
+            on_lower.apply(lower, &mut r);
             on_chassis.add(fp.arm, [-u[0], -u[1]]);
         }
         on_chassis.apply(&k.chassis, &mut r);
