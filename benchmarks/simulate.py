@@ -79,13 +79,15 @@ def main(argv=None):
     ref = ReferenceModel(model.params, model.switches, 2.0)
     f = ref.ode(inputs.dt, inputs.front, inputs.rear)
     T = a.scipy_seconds
+    t_core, res = best_of(lambda: tr.simulate(p, road, 2.0, case="IV", duration=T), a.repeat)
+    # the tolerances the core's default resolves to for this (valve-closed) model: Dopri5, the
+    # same pair as scipy's RK45 (scipy applies atol to every state, the core scales it for the
+    # gas volumes and the bristle)
+    used = res.meta["solver"]
     t0 = time.perf_counter()
-    # the core's default for this (valve-closed) model: Dopri5 at rtol 5e-6, atol rtol/500; the
-    # same pair as scipy's RK45
-    sol = solve_ivp(f, (0.0, T), ref.initial_state(), method="RK45", rtol=5e-6, atol=1e-8,
+    sol = solve_ivp(f, (0.0, T), ref.initial_state(), method="RK45", rtol=used["rtol"], atol=used["atol"],
                     t_eval=np.arange(0, T, 1 / 500.0))
     t_scipy = time.perf_counter() - t0
-    t_core, res = best_of(lambda: tr.simulate(p, road, 2.0, case="IV", duration=T), a.repeat)
     print(f"scipy solve_ivp RK45 on the numpy reference: {t_scipy:.2f} s for {T:g} s simulated "
           f"({sol.nfev} evaluations, status {sol.status}); core: {t_core * 1e3:.1f} ms for the same "
           f"-> core is {t_scipy / t_core:.0f}x faster")

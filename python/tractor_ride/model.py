@@ -90,7 +90,7 @@ class SolverOptions:
         the same accuracy on the case-IV runs.
     atol : float, optional
         Absolute tolerance [m, m/s, rad, rad/s; gas volumes relative to their precharge volume];
-        default rtol / 500.
+        default rtol / 50.
     h : float
         Fixed step of ``"rk4"`` or first step of the adaptive methods [s]; 0 = automatic.
     h_max : float
