@@ -172,9 +172,10 @@ def test_rhs_random_states(name):
 
 @pytest.mark.parametrize("name", list(RHS_CONFIGS))
 def test_mass_matrix_structure(name):
-    """The core solves M qdd = Q by the tree structure of M (docs/model.md, section 7): no
-    entry between two leaf coordinates. Against the reference's T^T diag(m) T, with T the
-    exact Jacobian of the body coordinates with respect to the active ones."""
+    """The core builds M from body rows with at most one leaf coordinate each and solves it by
+    that tree structure (docs/model.md, section 5). Against the reference's T^T diag(m) T,
+    with T the exact Jacobian of its body coordinates with respect to the active ones: equal,
+    so in particular zero between every two leaves as the structured solve assumes."""
     if "lugre" in name and not HAS_LUGRE:
         pytest.skip("core without the LuGre switch")
     core, ref, sw = _pair(**dict(RHS_CONFIGS[name]))
@@ -183,13 +184,14 @@ def test_mass_matrix_structure(name):
     act = np.array(ref.active)
     for _ in range(12):
         y = _random_state(y0, sw, rng)
-        got = core.mass_matrix(y)
-        assert got["leaf_coupling"] == 0.0
         T = ref._jacobian(ref._pose(y[:8]))
         want = T.T @ np.diag(ref.Mdiag) @ T
-        m = got["matrix"][np.ix_(act, act)]
+        m = core.mass_matrix(y)[np.ix_(act, act)]
         assert np.max(np.abs(m - want)) <= 1e-10 * np.max(np.abs(want))
-        assert np.allclose(m, m.T, rtol=0, atol=0)
+        assert np.array_equal(m, m.T)
+        leaves = [i for i, q in enumerate(act) if q >= 3]
+        off = want[np.ix_(leaves, leaves)] - np.diag(np.diag(want[np.ix_(leaves, leaves)]))
+        assert np.max(np.abs(off)) <= 1e-12 * np.max(np.abs(want))
 
 
 @pytest.mark.parametrize("case", ["I", "IV"])

@@ -18,15 +18,90 @@ pub const QPHIC: usize = 5;
 pub const QZD: usize = 6;
 pub const QPSI: usize = 7;
 
+/// A generalised-force or dense Jacobian row.
 pub type Row = [f64; NQ];
 
-#[inline]
-pub fn row_dot(r: &Row, v: &[f64]) -> f64 {
-    let mut s = 0.0;
-    for i in 0..NQ {
-        s += r[i] * v[i];
+/// Number of base coordinates (the chassis: x_b, z_b, phi_b); the others are leaves.
+pub const NB: usize = 3;
+/// `TRow::leaf` of a row without a leaf entry.
+pub const NO_LEAF: usize = NQ;
+
+/// A Jacobian row of a body of the tree: entries on the base coordinates and on at most one
+/// leaf coordinate (docs/model.md, section 5: every body moves with the chassis and at most
+/// one coordinate of its own). `v` is 0 when `leaf` is [`NO_LEAF`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TRow {
+    pub base: [f64; NB],
+    pub leaf: usize,
+    pub v: f64,
+}
+
+impl TRow {
+    pub const ZERO: TRow = TRow { base: [0.0; NB], leaf: NO_LEAF, v: 0.0 };
+
+    /// The unit row of coordinate k (scaled by `s`).
+    #[inline(always)]
+    pub fn unit(k: usize, s: f64) -> TRow {
+        let mut r = TRow::ZERO;
+        if k < NB {
+            r.base[k] = s;
+        } else {
+            r.leaf = k;
+            r.v = s;
+        }
+        r
     }
-    s
+
+    /// self + s o. Both rows must share their leaf (or one have none): a sum with two leaves
+    /// leaves the tree structure (an internal error of the kinematics, never of the input).
+    #[inline(always)]
+    pub fn plus(&self, s: f64, o: &TRow) -> TRow {
+        let base = [self.base[0] + s * o.base[0], self.base[1] + s * o.base[1], self.base[2] + s * o.base[2]];
+        if o.leaf == NO_LEAF {
+            return TRow { base, leaf: self.leaf, v: self.v };
+        }
+        if self.leaf != NO_LEAF && self.leaf != o.leaf {
+            two_leaves(self.leaf, o.leaf);
+        }
+        TRow { base, leaf: o.leaf, v: self.v + s * o.v }
+    }
+
+    /// The entry of coordinate k incremented by `s` (k a base coordinate or this row's leaf).
+    #[inline(always)]
+    pub fn bump(&mut self, k: usize, s: f64) {
+        *self = self.plus(s, &TRow::unit(k, 1.0));
+    }
+
+    /// Row times the generalised rates (or accelerations) `qd`.
+    #[inline(always)]
+    pub fn dot(&self, qd: &[f64]) -> f64 {
+        let b = self.base[0] * qd[0] + self.base[1] * qd[1] + self.base[2] * qd[2];
+        if self.leaf == NO_LEAF { b } else { b + self.v * qd[self.leaf] }
+    }
+
+    /// q += s row.
+    #[inline(always)]
+    pub fn add_to(&self, s: f64, q: &mut Row) {
+        for a in 0..NB {
+            q[a] += s * self.base[a];
+        }
+        if self.leaf != NO_LEAF {
+            q[self.leaf] += s * self.v;
+        }
+    }
+
+    /// The dense row.
+    pub fn to_row(&self) -> Row {
+        let mut r = [0.0; NQ];
+        self.add_to(1.0, &mut r);
+        r
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn two_leaves(a: usize, b: usize) -> ! {
+    panic!("internal: a body Jacobian row with two leaf coordinates ({a}, {b})")
 }
 
 /// A point: world position, velocity, Jacobian rows (x and z) and convective acceleration.
@@ -34,8 +109,24 @@ pub fn row_dot(r: &Row, v: &[f64]) -> f64 {
 pub struct Point {
     pub r: V2,
     pub v: V2,
-    pub j: [Row; 2],
+    pub jx: TRow,
+    pub jz: TRow,
     pub g: V2,
+}
+
+/// The horizontal motion of a point: what guides a body that is free vertically (axle, driver).
+#[derive(Clone, Copy, Debug)]
+pub struct Guide {
+    pub r: V2,
+    pub v: V2,
+    pub jx: TRow,
+    pub gx: f64,
+}
+
+impl Point {
+    pub fn guide(&self) -> Guide {
+        Guide { r: self.r, v: self.v, jx: self.jx, gx: self.g[0] }
+    }
 }
 
 /// A point fixed in a frame, without its Jacobian: world position, velocity and the lever arm
@@ -69,9 +160,9 @@ impl Wrench {
     /// (J_o^T F + j_a perp(a).F) qdot, summed to J_o^T f + j_a m.
     #[inline(always)]
     pub fn apply(&self, frame: &Frame, q: &mut Row) {
-        for i in 0..NQ {
-            q[i] += frame.o.j[0][i] * self.f[0] + frame.o.j[1][i] * self.f[1] + frame.ja[i] * self.m;
-        }
+        frame.o.jx.add_to(self.f[0], q);
+        frame.o.jz.add_to(self.f[1], q);
+        frame.ja.add_to(self.m, q);
     }
 }
 
@@ -82,28 +173,52 @@ pub struct Frame {
     pub o: Point,
     pub cs: (f64, f64),
     pub w: f64,
-    pub ja: Row,
+    pub ja: TRow,
     pub ga: f64,
 }
 
 impl Frame {
-    /// The point fixed in this frame at local coordinates `p`.
+    /// The point fixed in this frame at local coordinates `p`: its Jacobian is
+    /// J_o + perp(R p) j_a, its convective acceleration gamma_o + perp(R p) gamma_a - R p w^2.
+    /// (For frames whose origin rows and angle row carry different leaves, the suspended cabin,
+    /// use [`Frame::guide`] or [`Frame::locate`].)
     #[inline(always)]
     pub fn point(&self, p: V2) -> Point {
         let (c, s) = self.cs;
         let rp = [c * p[0] - s * p[1], s * p[0] + c * p[1]];
         let prp = perp(rp);
-        let mut j = self.o.j;
-        for i in 0..NQ {
-            j[0][i] += prp[0] * self.ja[i];
-            j[1][i] += prp[1] * self.ja[i];
-        }
         Point {
             r: add(self.o.r, rp),
             v: add(self.o.v, scale(prp, self.w)),
-            j,
+            jx: self.o.jx.plus(prp[0], &self.ja),
+            jz: self.o.jz.plus(prp[1], &self.ja),
             g: add(add(self.o.g, scale(prp, self.ga)), scale(rp, -self.w * self.w)),
         }
+    }
+
+    /// The horizontal motion of the point fixed at local coordinates `p`.
+    #[inline(always)]
+    pub fn guide(&self, p: V2) -> Guide {
+        let (c, s) = self.cs;
+        let rp = [c * p[0] - s * p[1], s * p[0] + c * p[1]];
+        let prp = perp(rp);
+        Guide {
+            r: add(self.o.r, rp),
+            v: add(self.o.v, scale(prp, self.w)),
+            jx: self.o.jx.plus(prp[0], &self.ja),
+            gx: self.o.g[0] + prp[0] * self.ga - rp[0] * self.w * self.w,
+        }
+    }
+
+    /// Acceleration of the point at lever arm `arm` (world axes) for the generalised
+    /// accelerations `qdd`: a_o + perp(arm) alpha - arm w^2.
+    #[inline]
+    pub fn acc_at(&self, arm: V2, qdd: &[f64]) -> V2 {
+        let alpha = self.ja.dot(qdd) + self.ga;
+        let ax = self.o.jx.dot(qdd) + self.o.g[0];
+        let az = self.o.jz.dot(qdd) + self.o.g[1];
+        let w2 = self.w * self.w;
+        [ax - arm[1] * alpha - arm[0] * w2, az + arm[0] * alpha - arm[1] * w2]
     }
 
     /// The point fixed in this frame at local coordinates `p`, without its Jacobian.
@@ -125,13 +240,13 @@ impl Frame {
         let rdp = [c * dp[0] - s * dp[1], s * dp[0] + c * dp[1]];
         let rddp = [c * ddp[0] - s * ddp[1], s * ddp[0] + c * ddp[1]];
         let mut o = base;
-        o.j[0][k] += rdp[0];
-        o.j[1][k] += rdp[1];
+        o.jx.bump(k, rdp[0]);
+        o.jz.bump(k, rdp[1]);
         o.v = add(o.v, scale(rdp, qd_k));
         let cor = scale(perp(rdp), 2.0 * self.w * qd_k);
         o.g = add(add(o.g, cor), scale(rddp, qd_k * qd_k));
         let mut ja = self.ja;
-        ja[k] += dth;
+        ja.bump(k, dth);
         // compose with the relative rotation (cos, sin) = cs_rel
         let cs = (c * cs_rel.0 - s * cs_rel.1, s * cs_rel.0 + c * cs_rel.1);
         Frame { o, cs, w: self.w + dth * qd_k, ja, ga: self.ga + ddth * qd_k * qd_k }
@@ -142,16 +257,11 @@ impl Frame {
 /// static position `r0`, pitch phi_b positive nose-down, i.e. counter-clockwise angle -phi_b.
 #[inline(always)]
 pub fn chassis_frame(q: &[f64], qd: &[f64], r0: V2) -> Frame {
-    let mut j = [[0.0; NQ]; 2];
-    j[0][QX] = 1.0;
-    j[1][QZ] = 1.0;
-    let mut ja = [0.0; NQ];
-    ja[QPHI] = -1.0;
     Frame {
-        o: Point { r: [r0[0] + q[QX], r0[1] + q[QZ]], v: [qd[QX], qd[QZ]], j, g: [0.0, 0.0] },
+        o: Point { r: [r0[0] + q[QX], r0[1] + q[QZ]], v: [qd[QX], qd[QZ]], jx: TRow::unit(QX, 1.0), jz: TRow::unit(QZ, 1.0), g: [0.0, 0.0] },
         cs: { let (s, c) = (-q[QPHI]).sin_cos(); (c, s) },
         w: -qd[QPHI],
-        ja,
+        ja: TRow::unit(QPHI, -1.0),
         ga: 0.0,
     }
 }
@@ -159,20 +269,44 @@ pub fn chassis_frame(q: &[f64], qd: &[f64], r0: V2) -> Frame {
 /// A point whose horizontal motion is that of `guide` and whose height is `z0 + q_k` (axle,
 /// driver: guided horizontally by the body that carries them, free vertically).
 #[inline(always)]
-pub fn guided_point(guide: &Point, k: usize, z0: f64, q: &[f64], qd: &[f64]) -> Point {
-    let mut j = [[0.0; NQ]; 2];
-    j[0] = guide.j[0];
-    j[1][k] = 1.0;
-    Point { r: [guide.r[0], z0 + q[k]], v: [guide.v[0], qd[k]], j, g: [guide.g[0], 0.0] }
+pub fn guided_point(guide: &Guide, k: usize, z0: f64, q: &[f64], qd: &[f64]) -> Point {
+    Point { r: [guide.r[0], z0 + q[k]], v: [guide.v[0], qd[k]], jx: guide.jx, jz: TRow::unit(k, 1.0), g: [guide.gx, 0.0] }
 }
 
 /// A frame guided horizontally by `guide`, with free height `z0 + q_kz` and free pitch q_kphi
 /// (positive nose-down) about the design attitude `a0`: the suspended cabin.
 #[inline(always)]
-pub fn guided_frame(guide: &Point, kz: usize, kphi: usize, z0: f64, a0: f64, q: &[f64], qd: &[f64]) -> Frame {
+pub fn guided_frame(guide: &Guide, kz: usize, kphi: usize, z0: f64, a0: f64, q: &[f64], qd: &[f64]) -> Frame {
     let o = guided_point(guide, kz, z0, q, qd);
-    let mut ja = [0.0; NQ];
-    ja[kphi] = -1.0;
     let (s, c) = (a0 - q[kphi]).sin_cos();
-    Frame { o, cs: (c, s), w: -qd[kphi], ja, ga: 0.0 }
+    Frame { o, cs: (c, s), w: -qd[kphi], ja: TRow::unit(kphi, -1.0), ga: 0.0 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tree_rows_add_as_dense_rows() {
+        let a = TRow { base: [1.0, -2.0, 0.5], leaf: 5, v: 3.0 };
+        let b = TRow { base: [0.25, 0.0, -1.0], leaf: 5, v: -1.0 };
+        let c = TRow { base: [0.0, 4.0, 0.0], leaf: NO_LEAF, v: 0.0 };
+        let qd = [0.3, -0.1, 0.7, 1.1, -0.4, 0.9, 0.2, -0.6];
+        for (x, y) in [(a, b), (a, c), (c, b), (c, c)] {
+            let sum = x.plus(-1.5, &y);
+            let dense: Vec<f64> = (0..NQ).map(|i| x.to_row()[i] - 1.5 * y.to_row()[i]).collect();
+            assert_eq!(sum.to_row().to_vec(), dense);
+            let d: f64 = (0..NQ).map(|i| dense[i] * qd[i]).sum();
+            assert!((sum.dot(&qd) - d).abs() < 1e-15);
+        }
+        let mut u = TRow::unit(QPHI, -1.0);
+        u.bump(QPSI, 2.0);
+        assert_eq!(u.to_row(), [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 2.0]);
+    }
+
+    #[test]
+    #[should_panic(expected = "two leaf coordinates")]
+    fn a_row_with_two_leaves_is_refused() {
+        TRow::unit(QZC, 1.0).plus(1.0, &TRow::unit(QPHIC, 1.0));
+    }
 }

@@ -17,13 +17,11 @@
 //! S = K - B^T D^-1 B, the solution of M x = r is x_base = S^-1 (r_base - B^T D^-1 r_leaf) and
 //! x_leaf = D^-1 (r_leaf - B x_base) (block Gaussian elimination; Golub & Van Loan, "Matrix
 //! Computations", 4th ed., section 3.2.10). It costs 5 divisions and a 3 x 3 Cholesky
-//! factorisation instead of an 8 x 8 one. [`TreeMass::leaf_coupling_residual`] measures the
-//! assumed zeros when a test assembles the full matrix next to it.
+//! factorisation instead of an 8 x 8 one. The body rows arrive as [`TRow`]s, which cannot hold
+//! two leaves, so the structure is enforced where the rows are built.
 
-use crate::kinematics::{Row, NQ};
+use crate::kinematics::{TRow, NB, NO_LEAF, NQ};
 
-/// Number of base coordinates (the chassis: x_b, z_b, phi_b).
-pub const NB: usize = 3;
 /// Number of leaf coordinates.
 pub const NL: usize = NQ - NB;
 
@@ -37,23 +35,20 @@ pub struct TreeMass {
 }
 
 impl TreeMass {
-    /// Add the rank-one term w u u^T of a body's velocity row u (mass or inertia w), the
-    /// leaf-leaf products excepted.
+    /// Add the rank-one term w u u^T of a body's velocity row u (mass or inertia w).
     #[inline(always)]
-    pub fn add(&mut self, w: f64, u: &Row) {
-        let wu = [w * u[0], w * u[1], w * u[2]];
+    pub fn add(&mut self, w: f64, u: &TRow) {
+        let wu = [w * u.base[0], w * u.base[1], w * u.base[2]];
         for a in 0..NB {
             for c in 0..=a {
-                self.k[a][c] += wu[a] * u[c];
+                self.k[a][c] += wu[a] * u.base[c];
             }
         }
-        for l in 0..NL {
-            let ul = u[NB + l];
-            if ul != 0.0 {
-                self.d[l] += w * ul * ul;
-                for a in 0..NB {
-                    self.b[l][a] += wu[a] * ul;
-                }
+        if u.leaf != NO_LEAF {
+            let l = u.leaf - NB;
+            self.d[l] += w * u.v * u.v;
+            for a in 0..NB {
+                self.b[l][a] += wu[a] * u.v;
             }
         }
     }
@@ -139,24 +134,6 @@ impl TreeMass {
         }
         true
     }
-
-    /// Largest leaf-leaf product |w u_i u_j| (i != j leaves) over the rows `rows` relative to
-    /// the largest leaf diagonal: the part of M this structure drops. Zero for the model's
-    /// bodies; a test asserts it on random states.
-    pub fn leaf_coupling_residual(rows: &[(f64, Row)]) -> f64 {
-        let mut worst = 0.0f64;
-        let mut diag = [0.0f64; NL];
-        for (w, u) in rows {
-            for i in 0..NL {
-                diag[i] += w * u[NB + i] * u[NB + i];
-                for j in 0..i {
-                    worst = worst.max((w * u[NB + i] * u[NB + j]).abs());
-                }
-            }
-        }
-        let scale = diag.iter().fold(0.0f64, |a, b| a.max(*b));
-        if scale > 0.0 { worst / scale } else { worst }
-    }
 }
 
 #[cfg(test)]
@@ -164,8 +141,8 @@ mod tests {
     use super::*;
     use crate::linalg::ldlt_solve;
 
-    /// Rows with the tree's structure: base entries and one leaf each.
-    fn rows(seed: u64) -> Vec<(f64, Row)> {
+    /// Rows with the tree's structure: base entries and at most one leaf each.
+    fn rows(seed: u64) -> Vec<(f64, TRow)> {
         let mut x = seed;
         let mut next = move || {
             x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
@@ -174,17 +151,11 @@ mod tests {
         let mut v = Vec::new();
         for i in 0..NQ {
             // a unit row for every coordinate keeps M positive definite
-            let mut u = [0.0; NQ];
-            u[i] = 1.0;
-            v.push((1.0 + next().abs() * 100.0, u));
+            v.push((1.0 + next().abs() * 100.0, TRow::unit(i, 1.0)));
         }
         for leaf in NB..NQ {
             for _ in 0..3 {
-                let mut u = [0.0; NQ];
-                for a in 0..NB {
-                    u[a] = next();
-                }
-                u[leaf] = next();
+                let u = TRow { base: [next(), next(), next()], leaf, v: next() };
                 v.push((10.0 + 50.0 * next().abs(), u));
             }
         }
@@ -195,14 +166,14 @@ mod tests {
     fn solve_matches_a_dense_factorisation() {
         for seed in 1..20 {
             let rs = rows(seed);
-            assert_eq!(TreeMass::leaf_coupling_residual(&rs), 0.0);
             let mut t = TreeMass::default();
             let mut full = [[0.0; NQ]; NQ];
             for (w, u) in &rs {
                 t.add(*w, u);
+                let d = u.to_row();
                 for i in 0..NQ {
                     for j in 0..NQ {
-                        full[i][j] += w * u[i] * u[j];
+                        full[i][j] += w * d[i] * d[j];
                     }
                 }
             }
@@ -230,18 +201,12 @@ mod tests {
     }
 
     #[test]
-    fn coupled_leaves_are_reported_and_indefinite_matrices_refused() {
-        let mut u = [0.0; NQ];
-        u[3] = 1.0;
-        u[5] = 2.0;
-        assert!(TreeMass::leaf_coupling_residual(&[(1.0, u)]) > 0.4);
+    fn indefinite_matrices_are_refused() {
         let mut t = TreeMass::default();
         let mut r = [1.0; NQ];
         assert!(!t.solve(&mut r), "a zero matrix is not positive definite");
         for i in 0..NQ {
-            let mut e = [0.0; NQ];
-            e[i] = 1.0;
-            t.add(1.0, &e);
+            t.add(1.0, &TRow::unit(i, 1.0));
         }
         t.b[0] = [2.0, 0.0, 0.0]; // |coupling| > sqrt(d k): indefinite
         let mut r = [1.0; NQ];

@@ -73,7 +73,8 @@ pub struct Kin {
     pub front_contact: Loc,
     pub rear_contact: Loc,
     pub cabin: Frame,
-    pub seat_point: Point,
+    /// The seat base on the cabin floor, and the driver guided horizontally by it.
+    pub seat_point: Loc,
     pub driver: Point,
     /// Silent-block ends: on the chassis (lo) and on the cabin (hi).
     pub mount_f_lo: Loc,
@@ -116,8 +117,13 @@ pub struct Model {
     design: Option<Kin>,
 }
 
-fn vertical(p: &Point) -> &Row {
-    &p.j[1]
+/// Generalised force [N, N m] of the force `f` acting at lever arm `arm` of `frame`.
+fn force_row(frame: &Frame, arm: V2, f: V2) -> Row {
+    let mut w = Wrench::default();
+    w.add(arm, f);
+    let mut q = [0.0; NQ];
+    w.apply(frame, &mut q);
+    q
 }
 
 impl Model {
@@ -183,7 +189,7 @@ impl Model {
         let hub = chassis.point(c.p_front_hub);
         let fc = chassis.locate(c.p_front_contact);
         let (axle, front_contact) = if sw.front_suspension {
-            let axle = guided_point(&hub, QZE, c.p_front_hub[1], q, qd);
+            let axle = guided_point(&hub.guide(), QZE, c.p_front_hub[1], q, qd);
             let mut contact = fc;
             contact.r[1] = axle.r[1] - (c.p_front_hub[1] - c.p_front_contact[1]);
             contact.v[1] = axle.v[1];
@@ -192,14 +198,13 @@ impl Model {
             (hub, fc)
         };
         let rear_contact = chassis.locate(c.p_rear_contact);
-        let cab_guide = chassis.point(c.p_cabin);
         let cabin = if sw.cabin_suspension {
-            guided_frame(&cab_guide, QZC, QPHIC, c.p_cabin[1], 0.0, q, qd)
+            guided_frame(&chassis.guide(c.p_cabin), QZC, QPHIC, c.p_cabin[1], 0.0, q, qd)
         } else {
-            Frame { o: cab_guide, cs: chassis.cs, w: chassis.w, ja: chassis.ja, ga: chassis.ga }
+            Frame { o: chassis.point(c.p_cabin), cs: chassis.cs, w: chassis.w, ja: chassis.ja, ga: chassis.ga }
         };
-        let seat_point = cabin.point(c.p_seat_cabin);
-        let driver = guided_point(&seat_point, QZD, c.p_cabin[1] + c.p_seat_cabin[1] + c.driver_height, q, qd);
+        let seat_point = cabin.locate(c.p_seat_cabin);
+        let driver = guided_point(&cabin.guide(c.p_seat_cabin), QZD, c.p_cabin[1] + c.p_seat_cabin[1] + c.driver_height, q, qd);
         let mut hitch_failed = false;
         let hitch = if sw.implement {
             let pose: HitchPose = match c.hitch.pose(q[QPSI]) {
@@ -242,7 +247,7 @@ impl Model {
     }
 
     /// Bodies as (frame origin point, angle row/gamma if it has inertia, mass, inertia).
-    fn for_each_body<F: FnMut(&Point, Option<(&Row, f64)>, f64, f64)>(&self, k: &Kin, mut f: F) {
+    fn for_each_body<F: FnMut(&Point, Option<(&TRow, f64)>, f64, f64)>(&self, k: &Kin, mut f: F) {
         let c = &self.cfg;
         f(&k.chassis.o, Some((&k.chassis.ja, k.chassis.ga)), c.m_b, c.i_b);
         f(&k.axle, None, c.m_e, 0.0);
@@ -255,22 +260,12 @@ impl Model {
         }
     }
 
-    /// The part of the mass matrix at state y that [`TreeMass`] assumes zero (leaf-leaf
-    /// products of the body rows), relative to the largest leaf diagonal, and the matrix itself
-    /// (row-major, 8 x 8).
-    pub fn mass_matrix(&self, y: &[f64]) -> Result<(f64, [[f64; NQ]; NQ]), ModelError> {
+    /// The mass matrix at state y (8 x 8, row-major; inactive coordinates have a unit
+    /// diagonal).
+    pub fn mass_matrix(&self, y: &[f64]) -> Result<[[f64; NQ]; NQ], ModelError> {
         let k = self.kinematics(y)?;
-        let mut rows = Vec::new();
-        self.for_each_body(&k, |p, ang, mass, inertia| {
-            rows.push((mass, p.j[0]));
-            rows.push((mass, p.j[1]));
-            if let Some((ja, _)) = ang {
-                rows.push((inertia, *ja));
-            }
-        });
-        let f = Forces::default();
-        let (m, _) = self.assemble(&k, &f);
-        Ok((TreeMass::leaf_coupling_residual(&rows), m.dense()))
+        let (m, _) = self.assemble(&k, &Forces::default());
+        Ok(m.dense())
     }
 
     /// Unit generalised-force directions of the elements at the design pose and gravity.
@@ -279,28 +274,26 @@ impl Model {
         let sw = c.sw;
         // generalised gravity force
         let mut qg = [0.0; NQ];
-        self.for_each_body(k, |p, _, m, _| {
-            for i in 0..NQ {
-                qg[i] -= m * c.g * p.j[1][i];
-            }
-        });
+        self.for_each_body(k, |p, _, m, _| p.jz.add_to(-m * c.g, &mut qg));
         // element directions (force of 1 N)
+        let up = [0.0, 1.0];
+        let (ch, cb) = (&k.chassis, &k.cabin);
         let mut dirs: Vec<(&str, Row)> = Vec::new();
-        // the located points as full points (with Jacobians) at the design pose
-        let front_contact = if sw.front_suspension { k.axle } else { k.chassis.point(c.p_front_contact) };
-        dirs.push(("tyre_front", *vertical(&front_contact)));
-        dirs.push(("tyre_rear", *vertical(&k.chassis.point(c.p_rear_contact))));
+        let front_contact = if sw.front_suspension { k.axle.jz.to_row() } else { force_row(ch, k.front_contact.arm, up) };
+        dirs.push(("tyre_front", front_contact));
+        dirs.push(("tyre_rear", force_row(ch, k.rear_contact.arm, up)));
         if sw.front_suspension {
-            dirs.push(("strut", diff(vertical(&k.strut_top), vertical(&k.axle))));
+            dirs.push(("strut", diff(&k.strut_top.jz.to_row(), &k.axle.jz.to_row())));
         }
         if sw.cabin_suspension {
-            let (ch, cb) = (&k.chassis, &k.cabin);
-            dirs.push(("mount_front", diff(vertical(&cb.point(c.p_mount_f_cabin)), vertical(&ch.point(c.p_mount_f_chassis)))));
-            dirs.push(("mount_rear", diff(vertical(&cb.point(c.p_mount_r_cabin)), vertical(&ch.point(c.p_mount_r_chassis)))));
+            dirs.push(("mount_front", diff(&force_row(cb, k.mount_f_hi.arm, up), &force_row(ch, k.mount_f_lo.arm, up))));
+            dirs.push(("mount_rear", diff(&force_row(cb, k.mount_r_hi.arm, up), &force_row(ch, k.mount_r_lo.arm, up))));
         }
-        dirs.push(("seat", diff(vertical(&k.driver), vertical(&k.seat_point))));
-        if let Some((lower, _, _, _, _)) = &k.hitch {
-            dirs.push(("lift", lift_direction(&lower.point(c.hitch.e_on_lower()), &k.chassis.point(c.p_lift_arm))));
+        dirs.push(("seat", diff(&k.driver.jz.to_row(), &force_row(cb, k.seat_point.arm, up))));
+        if let Some((lower, _, _, e, f)) = &k.hitch {
+            // a unit tension along F - E: +u on E (lower link), -u on F (chassis)
+            let u = lift_unit(e, f);
+            dirs.push(("lift", diff(&force_row(lower, e.arm, u), &force_row(ch, f.arm, u))));
         }
         // equations: every active coordinate except x_b (no horizontal static force exists)
         let rows: Vec<usize> = (0..NQ).filter(|&i| self.active[i] && i != QX).collect();
@@ -445,39 +438,29 @@ impl Model {
         let mut m = TreeMass::default();
         let mut r = [0.0; NQ];
         self.for_each_body(k, |p, ang, mass, inertia| {
-            m.add(mass, &p.j[0]);
-            m.add(mass, &p.j[1]);
-            let (gx, gz) = (mass * p.g[0], mass * (p.g[1] + c.g));
-            for i in 0..NQ {
-                r[i] -= p.j[0][i] * gx + p.j[1][i] * gz;
-            }
+            m.add(mass, &p.jx);
+            m.add(mass, &p.jz);
+            p.jx.add_to(-mass * p.g[0], &mut r);
+            p.jz.add_to(-mass * (p.g[1] + c.g), &mut r);
             if let Some((ja, ga)) = ang {
                 m.add(inertia, ja);
-                let ig = inertia * ga;
-                for i in 0..NQ {
-                    r[i] -= ja[i] * ig;
-                }
+                ja.add_to(-inertia * ga, &mut r);
             }
         });
-        let mut add_row = |row: &Row, s: f64| {
-            for i in 0..NQ {
-                r[i] += s * row[i];
-            }
-        };
-        // forces at located points collect on the chassis and cabin wrenches
+        // forces at located points collect on the chassis, cabin and lower-link wrenches
         let mut on_chassis = Wrench::default();
         let mut on_cabin = Wrench::default();
         if sw.front_suspension {
             // the contact moves vertically with the axle and horizontally with the chassis
-            add_row(&k.axle.j[1], f.tyre_front);
+            k.axle.jz.add_to(f.tyre_front, &mut r);
             on_chassis.add(k.front_contact.arm, [f.fx_front, 0.0]);
         } else {
             on_chassis.add(k.front_contact.arm, [f.fx_front, f.tyre_front]);
         }
         on_chassis.add(k.rear_contact.arm, [f.fx_rear, f.tyre_rear]);
         if sw.front_suspension {
-            add_row(&k.strut_top.j[1], f.strut.force);
-            add_row(&k.axle.j[1], -f.strut.force);
+            k.strut_top.jz.add_to(f.strut.force, &mut r);
+            k.axle.jz.add_to(-f.strut.force, &mut r);
         }
         if sw.cabin_suspension {
             on_cabin.add(k.mount_f_hi.arm, [0.0, f.mount_front]);
@@ -485,21 +468,18 @@ impl Model {
             on_cabin.add(k.mount_r_hi.arm, [0.0, f.mount_rear]);
             on_chassis.add(k.mount_r_lo.arm, [0.0, -f.mount_rear]);
         }
-        add_row(&k.driver.j[1], f.seat);
-        add_row(&k.seat_point.j[1], -f.seat);
+        k.driver.jz.add_to(f.seat, &mut r);
+        on_cabin.add(k.seat_point.arm, [0.0, -f.seat]);
         if let Some((lower, _, _, e, fp)) = &k.hitch {
-            // tension along F - E: +u on E (lower link), -u on F (chassis)
-            let d = sub(fp.r, e.r);
-            let u = scale(d, f.lift / norm(d));
+            let u = scale(lift_unit(e, fp), f.lift);
             let mut on_lower = Wrench::default();
             on_lower.add(e.arm, u);
             on_lower.apply(lower, &mut r);
             on_chassis.add(fp.arm, [-u[0], -u[1]]);
         }
         on_chassis.apply(&k.chassis, &mut r);
-        if sw.cabin_suspension {
-            on_cabin.apply(&k.cabin, &mut r);
-        }
+        // without its suspension the cabin frame is the chassis frame moved to the cabin
+        on_cabin.apply(&k.cabin, &mut r);
         for i in 0..NQ {
             if !self.active[i] {
                 m.fix(i);
@@ -674,10 +654,10 @@ impl Model {
         }
         let f = self.finish(t, y, road, &k, &mut dy)?;
         let qdd = &dy[NQ..2 * NQ];
-        let acc = |p: &Point| -> V2 { [row_dot(&p.j[0], qdd) + p.g[0], row_dot(&p.j[1], qdd) + p.g[1]] };
-        let aacc = |fr: &Frame| -> f64 { row_dot(&fr.ja, qdd) + fr.ga };
+        let acc = |p: &Point| -> V2 { [p.jx.dot(qdd) + p.g[0], p.jz.dot(qdd) + p.g[1]] };
+        let aacc = |fr: &Frame| -> f64 { fr.ja.dot(qdd) + fr.ga };
         out[0] = acc(&k.driver)[1];
-        out[1] = acc(&k.seat_point)[1];
+        out[1] = k.cabin.acc_at(k.seat_point.arm, qdd)[1];
         out[2] = acc(&k.cabin.o)[1];
         out[3] = -aacc(&k.cabin);
         out[4] = qdd[QX];
@@ -731,7 +711,7 @@ impl Model {
         self.for_each_body(&k, |p, ang, m, i| {
             e += 0.5 * m * (p.v[0] * p.v[0] + p.v[1] * p.v[1]);
             if let Some((ja, _)) = ang {
-                let w = row_dot(ja, qd);
+                let w = ja.dot(qd);
                 e += 0.5 * i * w * w;
             }
         });
@@ -775,13 +755,9 @@ fn diff(a: &Row, b: &Row) -> Row {
     r
 }
 
-/// Generalised direction of a unit tension in the lift rod E-F: e^T (J_E - J_F).
-fn lift_direction(e: &Point, f: &Point) -> Row {
+/// Unit vector from the lift-rod end E on the lower link to the lift-arm point F: the direction
+/// of the rod tension on E.
+fn lift_unit(e: &Loc, f: &Loc) -> V2 {
     let d = sub(f.r, e.r);
-    let u = scale(d, 1.0 / norm(d));
-    let mut r = [0.0; NQ];
-    for i in 0..NQ {
-        r[i] = u[0] * (e.j[0][i] - f.j[0][i]) + u[1] * (e.j[1][i] - f.j[1][i]);
-    }
-    r
+    scale(d, 1.0 / norm(d))
 }

@@ -7,7 +7,7 @@
 
 use std::collections::HashMap;
 
-use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -189,16 +189,13 @@ impl CoreModel {
         self.model.energy(&y).map_err(|e| PyRuntimeError::new_err((e.message, 0.0, e.quantity)))
     }
 
-    /// Mass matrix at state y: {"matrix": 8 x 8 [kg, kg m, kg m^2], "leaf_coupling": the
-    /// relative size of the entries the core's structured solve assumes zero}.
-    fn mass_matrix<'py>(&self, py: Python<'py>, y: PyReadonlyArray1<f64>) -> PyResult<Bound<'py, PyDict>> {
+    /// Mass matrix at state y, 8 x 8 [kg, kg m, kg m^2] (unit diagonal on inactive
+    /// coordinates).
+    fn mass_matrix<'py>(&self, py: Python<'py>, y: PyReadonlyArray1<f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let y = state(&y)?;
-        let (resid, m) = self.model.mass_matrix(&y).map_err(|e| PyRuntimeError::new_err((e.message, 0.0, e.quantity)))?;
-        let d = PyDict::new(py);
+        let m = self.model.mass_matrix(&y).map_err(|e| PyRuntimeError::new_err((e.message, 0.0, e.quantity)))?;
         let flat: Vec<f64> = m.iter().flat_map(|r| r.iter().copied()).collect();
-        d.set_item("matrix", flat.into_pyarray(py).reshape([8, 8])?)?;
-        d.set_item("leaf_coupling", resid)?;
-        Ok(d)
+        flat.into_pyarray(py).reshape([ride_core::kinematics::NQ; 2])
     }
 
     /// Which of the states evolve in this configuration.
