@@ -225,24 +225,17 @@ class ReferenceModel:
         self.active = sorted(act)
         Bsel = np.zeros((len(self.active), n))
         o = self.off
+        # each generalised coordinate as (body, component, sign) terms of the maximal ones:
+        # component 0 = x, 1 = z, 2 = angle (angles counter-clockwise, pitch nose-down)
+        selection = {
+            XB: [("chassis", 0, 1)], ZB: [("chassis", 1, 1)], PB: [("chassis", 2, -1)],
+            ZE: [("axle", 1, 1)], ZC: [("cabin", 1, 1)], PC: [("cabin", 2, -1)],
+            ZD: [("driver", 1, 1)],
+            PSI: [("lower", 2, 1), ("chassis", 2, -1)],  # lower-link angle relative to the chassis
+        }
         for i, gi in enumerate(self.active):
-            if gi == XB:
-                Bsel[i, o["chassis"]] = 1
-            elif gi == ZB:
-                Bsel[i, o["chassis"] + 1] = 1
-            elif gi == PB:
-                Bsel[i, o["chassis"] + 2] = -1
-            elif gi == ZE:
-                Bsel[i, o["axle"] + 1] = 1
-            elif gi == ZC:
-                Bsel[i, o["cabin"] + 1] = 1
-            elif gi == PC:
-                Bsel[i, o["cabin"] + 2] = -1
-            elif gi == ZD:
-                Bsel[i, o["driver"] + 1] = 1
-            elif gi == PSI:
-                Bsel[i, o["lower"] + 2] = 1
-                Bsel[i, o["chassis"] + 2] = -1
+            for body, comp, sign in selection[gi]:
+                Bsel[i, o[body] + comp] = sign
         self.Bsel = Bsel
 
         # --- force-element constants ------------------------------------------------------------
