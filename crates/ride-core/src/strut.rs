@@ -265,11 +265,14 @@ pub fn lugre_implicit(p: &StrutParams, sdot: f64, c: f64, g: f64) -> f64 {
 /// V_A = c_A + g (q_9 - A_1 sdot), V_B = c_B + g (A_2 sdot - q_9), the volume rates of the run
 /// (dV_A/dt = -q_A, dV_B/dt = q_B), with q_9 the valve-9 flow at the pressures of V_A, V_B
 /// (eq. 8) and the strut rate sdot [m/s]. The sum V_A + V_B = c_A + c_B + g (A_2 - A_1) sdot
-/// is linear; what is left is one equation in V_A, strictly increasing (slope
-/// 1 - g n (p_A/V_A + p_B/V_B) / (dh/dq) > 1), solved by Newton's method safeguarded by
-/// bisection on (0, V_A + V_B) to 1e-12 of the total volume, from `guess` (a predictor of V_A,
-/// e.g. from the previous stage's rates; NaN starts from c_A). `None` when the volumes admit no
-/// solution with both positive (a stage far outside the physical range).
+/// is linear, and the first equation gives the flow as q_9 = A_1 sdot + (V_A - c_A) / g; what
+/// is left is the loop equation of valve 9 (see [`valve9_flow`]) as one equation in V_A,
+/// R(V_A) = p_A - p_B + dp_A(q_A) + dp_B(q_B) - dp_9(q_9) = 0, strictly decreasing (slope
+/// -n (p_A/V_A + p_B/V_B) + (dh/dq)/g < 0). Newton's method, safeguarded by bisection on
+/// (0, V_A + V_B), solves it to 1e-12 of the total volume from `guess` (a predictor of V_A,
+/// e.g. from the previous stage's rates; NaN starts from c_A); no inner solve for q_9 is needed.
+/// `None` when the volumes admit no solution with both positive (a stage far outside the
+/// physical range).
 pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f64, guess: f64) -> Option<(f64, f64)> {
     let a1 = p.a1 * sdot;
     let a2 = p.a2 * sdot;
@@ -278,28 +281,30 @@ pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f
         return if va > 0.0 && vb > 0.0 { Some((va, vb)) } else { None };
     }
     let total = c_a + c_b + g * (a2 - a1);
-    if !(total > 0.0) {
+    if !(total > 0.0 && g > 0.0) {
         return None;
     }
     let residual = |va: f64| -> (f64, f64) {
         let vb = total - va;
         let pa = gas_pressure(p.p_a0, p.v_a0, p.n, va);
         let pb = gas_pressure(p.p_b0, p.v_b0, p.n, vb);
-        let q = valve9_flow(p, pa, pb, a1, a2);
-        let slope = 1.0 - g * p.n * (pa / va + pb / vb) / valve9_slope(p, q, a1, a2);
-        (va - c_a - g * (q - a1), slope)
+        let q = a1 + (va - c_a) / g;
+        let r = pa - pb + orifice_dp(p.r_a, p.qt_a, a1 - q) + orifice_dp(p.r_b, p.qt_b, a2 - q) - orifice_dp(p.r_9, p.qt_9, q);
+        let slope = -p.n * (pa / va + pb / vb) + valve9_slope(p, q, a1, a2) / g;
+        (r, slope)
     };
     let (mut lo, mut hi) = (0.0, total);
     let tol = 1e-12 * total;
     let start = if guess.is_finite() { guess } else { c_a };
     let mut x = start.clamp(0.05 * total, 0.95 * total);
-    for _ in 0..100 {
+    for _ in 0..200 {
         let (r, d) = residual(x);
         let step = r / d;
         if step.abs() <= tol {
             return Some((x - step, total - x + step));
         }
-        if r > 0.0 { hi = x } else { lo = x }
+        // R decreases: a positive residual means the root lies above x
+        if r > 0.0 { lo = x } else { hi = x }
         let next = x - step;
         x = if next > lo && next < hi { next } else { 0.5 * (lo + hi) };
     }
