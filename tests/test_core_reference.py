@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import sys
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -179,19 +180,26 @@ def test_mass_matrix_structure(name):
     if "lugre" in name and not HAS_LUGRE:
         pytest.skip("core without the LuGre switch")
     core, ref, sw = _pair(**dict(RHS_CONFIGS[name]))
-    rng = np.random.default_rng(777 + len(name))
+    rng = np.random.default_rng(zlib.crc32(name.encode()))
     y0 = core.initial_state()
     act = np.array(ref.active)
+    inactive = np.array([i for i in range(8) if i not in ref.active], dtype=int)
     for _ in range(12):
         y = _random_state(y0, sw, rng)
         T = ref._jacobian(ref._pose(y[:8]))
         want = T.T @ np.diag(ref.Mdiag) @ T
-        m = core.mass_matrix(y)[np.ix_(act, act)]
-        assert np.max(np.abs(m - want)) <= 1e-10 * np.max(np.abs(want))
-        assert np.array_equal(m, m.T)
+        full = core.mass_matrix(y)
+        m = full[np.ix_(act, act)]
+        scale = np.sqrt(np.outer(np.diag(want), np.diag(want)))  # each entry against its diagonals
+        assert np.max(np.abs(m - want) / scale) <= 1e-10
+        assert np.array_equal(full, full.T)
         leaves = [i for i, q in enumerate(act) if q >= 3]
         off = want[np.ix_(leaves, leaves)] - np.diag(np.diag(want[np.ix_(leaves, leaves)]))
-        assert np.max(np.abs(off)) <= 1e-12 * np.max(np.abs(want))
+        assert np.max(np.abs(off) / scale[np.ix_(leaves, leaves)], initial=0.0) <= 1e-12
+        # a switched-off coordinate: unit diagonal, no coupling
+        for i in inactive:
+            assert full[i, i] == 1.0
+            assert np.count_nonzero(full[i]) == 1
 
 
 @pytest.mark.parametrize("case", ["I", "IV"])

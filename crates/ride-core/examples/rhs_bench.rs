@@ -1,4 +1,5 @@
 //! Profiling aid: `cargo run --release --example rhs_bench -- PARAMS FRONT REAR DT CASE [RTOL FS]`
+//! (RTOL 0 or absent: the default solver of the model, as `tr.simulate` resolves it)
 //! (params as `name value` lines, e.g. from `tr.default_params().items()`; road samples one per
 //! line). Prints the time per run and per right-hand side evaluation; `REPS=n` repeats, `MICRO=1`
 //! times the right-hand side alone. For perf and callgrind; the figures that count are printed by

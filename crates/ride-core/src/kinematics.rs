@@ -27,8 +27,8 @@ pub const NB: usize = 3;
 pub const NO_LEAF: usize = NQ;
 
 /// A Jacobian row of a body of the tree: entries on the base coordinates and on at most one
-/// leaf coordinate (docs/model.md, section 5: every body moves with the chassis and at most
-/// one coordinate of its own). `v` is 0 when `leaf` is [`NO_LEAF`].
+/// leaf coordinate (docs/model.md, section 5: each x, z or angle row of a body depends on the
+/// chassis and on at most one other coordinate). `v` is 0 when `leaf` is [`NO_LEAF`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TRow {
     pub base: [f64; NB],
@@ -302,6 +302,37 @@ mod tests {
         let mut u = TRow::unit(QPHI, -1.0);
         u.bump(QPSI, 2.0);
         assert_eq!(u.to_row(), [0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 2.0]);
+    }
+
+    #[test]
+    fn a_wrench_does_the_virtual_work_of_its_forces() {
+        // a hitch-like frame (base rows and the psi leaf) at an arbitrary pose and rate
+        let q = [0.01, -0.02, 0.03, 0.0, 0.0, 0.0, 0.0, 0.05];
+        let qd = [0.2, -0.1, 0.4, 0.0, 0.0, 0.0, 0.0, -0.3];
+        let ch = chassis_frame(&q, &qd, [0.1, 0.8]);
+        let fr = ch.moving(QPSI, qd[QPSI], [-0.9, -0.2], [0.1, 0.3], [-0.2, 0.05], (0.99, 0.141), 0.7, -0.2);
+        let pts = [([0.3, -0.1], [120.0, -40.0]), ([-0.25, 0.4], [-15.0, 300.0])];
+        let mut w = Wrench::default();
+        let mut dense = [0.0; NQ];
+        for (p, f) in pts {
+            let point = fr.point(p);
+            let loc = fr.locate(p);
+            assert!((loc.r[0] - point.r[0]).abs() < 1e-15 && (loc.v[1] - point.v[1]).abs() < 1e-15);
+            w.add(loc.arm, f);
+            // J_p^T F from the point's own rows
+            point.jx.add_to(f[0], &mut dense);
+            point.jz.add_to(f[1], &mut dense);
+        }
+        let mut q_w = [0.0; NQ];
+        w.apply(&fr, &mut q_w);
+        for i in 0..NQ {
+            assert!((q_w[i] - dense[i]).abs() < 1e-12, "{i}: {} vs {}", q_w[i], dense[i]);
+        }
+        // and the acceleration of a located point agrees with the point's J qdd + gamma
+        let qdd = [0.5, -1.0, 2.0, 0.0, 0.0, 0.0, 0.0, 3.0];
+        let p = fr.point([0.3, -0.1]);
+        let a = fr.acc_at(fr.locate([0.3, -0.1]).arm, &qdd);
+        assert!((a[0] - (p.jx.dot(&qdd) + p.g[0])).abs() < 1e-12 && (a[1] - (p.jz.dot(&qdd) + p.g[1])).abs() < 1e-12);
     }
 
     #[test]

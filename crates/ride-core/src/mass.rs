@@ -1,12 +1,13 @@
 //! The mass matrix of the model's coordinates, stored and solved by its structure.
 //!
 //! The coordinates split into the base, the chassis coordinates x_b, z_b, phi_b (indices 0-2),
-//! and the leaves z_e, z_c, phi_c, z_d, psi_1 (indices 3-7). Every body's velocity depends on
-//! the base and on at most one leaf coordinate in a way that couples leaves: the axle, cabin
-//! and driver heights are absolute, the cabin pitch moves the driver only horizontally (a
-//! direction no other leaf moves it in), and the hitch angle moves the hitch bodies only. So
-//! the mass matrix M = sum_b (m_b J_b^T J_b + I_b j_b^T j_b) has no leaf-leaf entry off the
-//! diagonal:
+//! and the leaves z_e, z_c, phi_c, z_d, psi_1 (indices 3-7). Each Jacobian row of a body (its
+//! centre's x and z velocity, its angular velocity) depends on the base and on at most one
+//! leaf: the axle, cabin and driver heights are absolute and enter only the vertical rows of
+//! their own body, the cabin pitch enters the cabin's angular row and the driver's horizontal
+//! row, and the hitch angle enters the rows of the hitch bodies only. A product of two leaves
+//! within one row never occurs, so the mass matrix M = sum_b (m_b J_b^T J_b + I_b j_b^T j_b)
+//! has no leaf-leaf entry off the diagonal:
 //!
 //! ```text
 //!     M = | K   B^T |     K: 3 x 3 base block, D: diagonal of the leaves,

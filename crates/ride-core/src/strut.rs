@@ -271,14 +271,18 @@ pub fn lugre_implicit(p: &StrutParams, sdot: f64, c: f64, g: f64) -> f64 {
 /// -n (p_A/V_A + p_B/V_B) + (dh/dq)/g < 0). Newton's method, safeguarded by bisection on
 /// (0, V_A + V_B), solves it to 1e-12 of the total volume from `guess` (a predictor of V_A,
 /// e.g. from the previous stage's rates; NaN starts from c_A); no inner solve for q_9 is needed.
-/// `None` when the volumes admit no solution with both positive (a stage far outside the
-/// physical range).
+/// g = 0 returns (c_A, c_B). `None` when the volumes admit no solution with both positive (a
+/// stage far outside the physical range) or g < 0.
 pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f64, guess: f64) -> Option<(f64, f64)> {
     let a1 = p.a1 * sdot;
     let a2 = p.a2 * sdot;
     if !p.r_9.is_finite() {
         let (va, vb) = (c_a - g * a1, c_b + g * a2);
         return if va > 0.0 && vb > 0.0 { Some((va, vb)) } else { None };
+    }
+    if g == 0.0 {
+        // a stage without an implicit part: the volumes are the known part
+        return if c_a > 0.0 && c_b > 0.0 { Some((c_a, c_b)) } else { None };
     }
     let total = c_a + c_b + g * (a2 - a1);
     if !(total > 0.0 && g > 0.0) {
@@ -388,8 +392,11 @@ mod tests {
                 }
             }
         }
-        // no positive solution: refused, not NaN
+        // no positive solution: refused, not NaN; no implicit part: the known part
         assert!(gas_volumes_implicit(&params(0.0), 10.0, 1e-5, 2.6e-4, 1.0, f64::NAN).is_none());
+        let open = params(std::f64::consts::PI * 0.005f64.powi(2) / 4.0);
+        assert_eq!(gas_volumes_implicit(&open, 0.03, 2.2e-4, 3.1e-4, 0.0, f64::NAN), Some((2.2e-4, 3.1e-4)));
+        assert!(gas_volumes_implicit(&open, 0.03, 2.2e-4, 3.1e-4, -1e-3, f64::NAN).is_none());
         let p = params(0.0);
         for &sdot in &[0.0, 1e-4, -0.05, 0.4] {
             for &g in &[1e-6, 1e-3, 0.1] {

@@ -38,8 +38,8 @@ pub trait OdeSystem {
     /// A stage of an IMEX method. On entry the explicit components of `y` hold their stage
     /// values, the implicit components `I` hold the known part `c`, and `dy` holds a predictor
     /// of the derivative (the previous stage's) that the system may use to start its solve; on
-    /// exit `y_I` solves `y_I = c + g f_I(t, y)` and `dy = f(t, y)` at the solved `y`. The default (no implicit
-    /// components) only evaluates `dy = f(t, y)`.
+    /// exit `y_I` solves `y_I = c + g f_I(t, y)` and `dy = f(t, y)` at the solved `y`. The
+    /// default (no implicit components) only evaluates `dy = f(t, y)`.
     fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], dy: &mut [f64]) -> Result<(), SolveError> {
         let _ = g;
         self.rhs(t, y, dy)
