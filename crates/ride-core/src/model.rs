@@ -250,6 +250,13 @@ impl Model {
     fn for_each_body<F: FnMut(&Point, Option<(&TRow, f64)>, f64, f64)>(&self, k: &Kin, mut f: F) {
         let c = &self.cfg;
         f(&k.chassis.o, Some((&k.chassis.ja, k.chassis.ga)), c.m_b, c.i_b);
+        self.for_each_carried_body(k, f);
+    }
+
+    /// The bodies other than the chassis, as [`Model::for_each_body`].
+    #[inline(always)]
+    fn for_each_carried_body<F: FnMut(&Point, Option<(&TRow, f64)>, f64, f64)>(&self, k: &Kin, mut f: F) {
+        let c = &self.cfg;
         f(&k.axle, None, c.m_e, 0.0);
         f(&k.cabin.o, Some((&k.cabin.ja, k.cabin.ga)), c.m_c, c.i_c);
         f(&k.driver, None, c.m_d, 0.0);
@@ -435,9 +442,16 @@ impl Model {
     fn assemble(&self, k: &Kin, f: &Forces) -> (TreeMass, [f64; NQ]) {
         let c = &self.cfg;
         let sw = c.sw;
+        // the chassis: its rows are the unit rows of x_b, z_b, -phi_b and its convective terms
+        // vanish (kinematics::chassis_frame), so it adds m_b, m_b, I_b to the diagonal and its
+        // weight to the z_b force
         let mut m = TreeMass::default();
+        m.k[0][0] = c.m_b;
+        m.k[1][1] = c.m_b;
+        m.k[2][2] = c.i_b;
         let mut r = [0.0; NQ];
-        self.for_each_body(k, |p, ang, mass, inertia| {
+        r[QZ] = -c.m_b * c.g;
+        self.for_each_carried_body(k, |p, ang, mass, inertia| {
             m.add(mass, &p.jx);
             m.add(mass, &p.jz);
             p.jx.add_to(-mass * p.g[0], &mut r);
