@@ -37,6 +37,7 @@ linear-phase and delay-compensated.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Mapping, Sequence
@@ -140,6 +141,15 @@ def weighting_response(name: str, f) -> np.ndarray:
     return h
 
 
+@functools.lru_cache(maxsize=8)
+def _response_on_fft_grid(name: str, n: int, fs: float) -> np.ndarray:
+    """:func:`weighting_response` at the ``n``-point real-FFT frequencies of rate ``fs``, kept
+    for the next signal of the same length (the runs of a study share it); read-only."""
+    h = weighting_response(name, np.fft.rfftfreq(n, 1.0 / fs))
+    h.flags.writeable = False
+    return h
+
+
 def _digital_sos(name: str, fs_int: float) -> np.ndarray:
     zeros, poles, gain = [], [], WEIGHTINGS[name][-1]
     for num, den in _sections(name):
@@ -191,8 +201,7 @@ def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversamp
         from scipy import fft as _fft
 
         n = _fft.next_fast_len(x.size + int(math.ceil(pad * fs)), real=True)
-        f = np.fft.rfftfreq(n, 1.0 / fs)
-        y = _fft.irfft(_fft.rfft(x, n) * weighting_response(name, f), n)
+        y = _fft.irfft(_fft.rfft(x, n) * _response_on_fft_grid(name, n, fs), n)
         return np.ascontiguousarray(y[: x.size])
     if method != "bilinear":
         raise ParameterError(f"method = {method!r}: allowed 'fft', 'bilinear'")
