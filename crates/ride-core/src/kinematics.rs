@@ -1,9 +1,11 @@
 //! Velocity transformation from the generalised coordinates to bodies and points.
 //!
-//! Every body frame and every point where a force acts carries its world position, its velocity,
-//! its Jacobian with respect to the generalised velocities (velocity = J qdot) and its convective
-//! acceleration gamma = Jdot qdot, so that its acceleration is J qddot + gamma. Generalised forces
-//! follow as J^T f (virtual work), which keeps every force element energy-consistent.
+//! Every body frame carries its world position, its velocity, its Jacobian rows with respect to
+//! the generalised velocities (velocity = J qdot; [`TRow`]: the tree form of docs/model.md
+//! section 5) and its convective acceleration gamma = Jdot qdot, so that its acceleration is
+//! J qddot + gamma. A point where a force acts is located on its body ([`Loc`]: position,
+//! velocity, lever arm) and its force joins the body's [`Wrench`]; generalised forces follow as
+//! J^T f + j_a m (virtual work), which keeps every force element energy-consistent.
 
 use crate::vec2::{add, dot, perp, scale, V2};
 
@@ -124,6 +126,7 @@ pub struct Guide {
 }
 
 impl Point {
+    /// The horizontal motion of this point.
     pub fn guide(&self) -> Guide {
         Guide { r: self.r, v: self.v, jx: self.jx, gx: self.g[0] }
     }
