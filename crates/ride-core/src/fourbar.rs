@@ -8,7 +8,7 @@
 //! BD, so the implement attitude) and theta_2 (upper link) with their first and second
 //! derivatives with respect to psi_1 (docs/model.md, section "Hitch").
 
-use crate::vec2::{add, angle, norm, perp, scale, sub, unit, V2};
+use crate::vec2::{add, angle, norm, perp, rot_cs, scale, sub, unit, V2};
 
 /// Geometry of the hitch in the chassis frame.
 #[derive(Clone, Copy, Debug)]
@@ -154,7 +154,7 @@ impl HitchGeometry {
         let (cb, sb) = self.beta_cs;
         let (ca, sa) = (u3[0] * cb + u3[1] * sb, u3[1] * cb - u3[0] * sb);
         let nb = scale(self.b_imp, -1.0);
-        let r = [ca * nb[0] - sa * nb[1], sa * nb[0] + ca * nb[1]];
+        let r = rot_cs((ca, sa), nb);
         let implement = RelPose {
             p: add(b, r),
             dp: add(scale(du1, l_ab), scale(perp(r), g3)),

@@ -7,7 +7,7 @@
 //! velocity, lever arm) and its force joins the body's [`Wrench`]; generalised forces follow as
 //! J^T f + j_a m (virtual work), which keeps every force element energy-consistent.
 
-use crate::vec2::{add, dot, perp, scale, V2};
+use crate::vec2::{add, dot, perp, rot_cs, scale, V2};
 
 /// Number of generalised coordinates: x_b, z_b, phi_b, z_e, z_c, phi_c, z_d, psi_1.
 pub const NQ: usize = 8;
@@ -187,30 +187,23 @@ impl Frame {
     /// use [`Frame::guide`] or [`Frame::locate`].)
     #[inline(always)]
     pub fn point(&self, p: V2) -> Point {
-        let (c, s) = self.cs;
-        let rp = [c * p[0] - s * p[1], s * p[0] + c * p[1]];
-        let prp = perp(rp);
+        let Loc { r, v, arm } = self.locate(p);
+        let pa = perp(arm);
         Point {
-            r: add(self.o.r, rp),
-            v: add(self.o.v, scale(prp, self.w)),
-            jx: self.o.jx.plus(prp[0], &self.ja),
-            jz: self.o.jz.plus(prp[1], &self.ja),
-            g: add(add(self.o.g, scale(prp, self.ga)), scale(rp, -self.w * self.w)),
+            r,
+            v,
+            jx: self.o.jx.plus(pa[0], &self.ja),
+            jz: self.o.jz.plus(pa[1], &self.ja),
+            g: add(add(self.o.g, scale(pa, self.ga)), scale(arm, -self.w * self.w)),
         }
     }
 
     /// The horizontal motion of the point fixed at local coordinates `p`.
     #[inline(always)]
     pub fn guide(&self, p: V2) -> Guide {
-        let (c, s) = self.cs;
-        let rp = [c * p[0] - s * p[1], s * p[0] + c * p[1]];
-        let prp = perp(rp);
-        Guide {
-            r: add(self.o.r, rp),
-            v: add(self.o.v, scale(prp, self.w)),
-            jx: self.o.jx.plus(prp[0], &self.ja),
-            gx: self.o.g[0] + prp[0] * self.ga - rp[0] * self.w * self.w,
-        }
+        let Loc { r, v, arm } = self.locate(p);
+        let pa = perp(arm);
+        Guide { r, v, jx: self.o.jx.plus(pa[0], &self.ja), gx: self.o.g[0] + pa[0] * self.ga - arm[0] * self.w * self.w }
     }
 
     /// Acceleration of the point at lever arm `arm` (world axes) for the generalised
@@ -227,8 +220,7 @@ impl Frame {
     /// The point fixed in this frame at local coordinates `p`, without its Jacobian.
     #[inline(always)]
     pub fn locate(&self, p: V2) -> Loc {
-        let (c, s) = self.cs;
-        let arm = [c * p[0] - s * p[1], s * p[0] + c * p[1]];
+        let arm = rot_cs(self.cs, p);
         Loc { r: add(self.o.r, arm), v: add(self.o.v, scale(perp(arm), self.w)), arm }
     }
 
@@ -238,11 +230,9 @@ impl Frame {
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub fn moving(&self, k: usize, qd_k: f64, p: V2, dp: V2, ddp: V2, cs_rel: (f64, f64), dth: f64, ddth: f64) -> Frame {
-        let base = self.point(p);
-        let (c, s) = self.cs;
-        let rdp = [c * dp[0] - s * dp[1], s * dp[0] + c * dp[1]];
-        let rddp = [c * ddp[0] - s * ddp[1], s * ddp[0] + c * ddp[1]];
-        let mut o = base;
+        let mut o = self.point(p);
+        let rdp = rot_cs(self.cs, dp);
+        let rddp = rot_cs(self.cs, ddp);
         o.jx.bump(k, rdp[0]);
         o.jz.bump(k, rdp[1]);
         o.v = add(o.v, scale(rdp, qd_k));
@@ -251,8 +241,8 @@ impl Frame {
         let mut ja = self.ja;
         ja.bump(k, dth);
         // compose with the relative rotation (cos, sin) = cs_rel
-        let cs = (c * cs_rel.0 - s * cs_rel.1, s * cs_rel.0 + c * cs_rel.1);
-        Frame { o, cs, w: self.w + dth * qd_k, ja, ga: self.ga + ddth * qd_k * qd_k }
+        let [cc, sc] = rot_cs(self.cs, [cs_rel.0, cs_rel.1]);
+        Frame { o, cs: (cc, sc), w: self.w + dth * qd_k, ja, ga: self.ga + ddth * qd_k * qd_k }
     }
 }
 

@@ -36,6 +36,12 @@ pub fn unit(t: f64) -> V2 {
 #[inline]
 pub fn rot(a: f64, p: V2) -> V2 {
     let (s, c) = a.sin_cos();
+    rot_cs((c, s), p)
+}
+/// Rotate `p` counter-clockwise by the angle whose (cos, sin) is `cs`.
+#[inline(always)]
+pub fn rot_cs(cs: (f64, f64), p: V2) -> V2 {
+    let (c, s) = cs;
     [c * p[0] - s * p[1], s * p[0] + c * p[1]]
 }
 /// Angle of a vector, counter-clockwise from +x.
