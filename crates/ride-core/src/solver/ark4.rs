@@ -16,7 +16,7 @@
 //! coefficients).
 //! Six evaluations of f per step: stages 2-6 and f(y_{n+1}), the first stage of the next step.
 
-use super::{begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
+use super::{begin_integration, begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
 
 pub const STAGES: usize = 6;
 pub const GAMMA: f64 = 0.25;
@@ -93,15 +93,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     let mut f1 = vec![0.0; n];
     let mut err = vec![0.0; n];
     let mut yi = vec![0.0; n];
-    check_finite(sys, t, &y, "initial state")?;
-    sys.rhs(t, &y, &mut k[0])?;
-    stats.n_rhs += 1;
-    check_finite(sys, t, &k[0], "derivative")?;
-    let mut next_out = 0usize;
-    while next_out < t_out.len() && t_out[next_out] <= t0 {
-        output(t0, &y)?;
-        next_out += 1;
-    }
+    let mut next_out = begin_integration(sys, t0, &y, &mut k[0], t_out, &mut stats, &mut output)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k[0], opts, 4, &mut stats)? };
     // the controller's exponents for an error estimate of order 4 (embedded order 3)
     let mut control = PiController::new(4.0);

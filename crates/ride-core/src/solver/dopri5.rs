@@ -2,7 +2,7 @@
 //! controller and the 4th-order continuous extension described by Hairer, Norsett & Wanner,
 //! "Solving Ordinary Differential Equations I", 2nd ed., section II.5-II.6.
 
-use super::{begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
+use super::{begin_integration, begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -61,15 +61,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     let mut err = vec![0.0; n];
     let mut rc = vec![0.0; 5 * n];
     let mut yi = vec![0.0; n];
-    check_finite(sys, t, &y, "initial state")?;
-    sys.rhs(t, &y, &mut k1)?;
-    stats.n_rhs += 1;
-    check_finite(sys, t, &k1, "derivative")?;
-    let mut next_out = 0usize;
-    while next_out < t_out.len() && t_out[next_out] <= t0 {
-        output(t0, &y)?;
-        next_out += 1;
-    }
+    let mut next_out = begin_integration(sys, t0, &y, &mut k1, t_out, &mut stats, &mut output)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k1, opts, 5, &mut stats)? };
     let mut control = PiController::new(5.0);
     while t < t_end {

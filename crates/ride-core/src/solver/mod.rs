@@ -183,6 +183,30 @@ impl PiController {
     }
 }
 
+/// Start of an integration from (t0, y0): checks the initial state, evaluates f(t0, y0) into
+/// `f0` and checks it, and delivers the outputs requested at or before t0. Returns the index
+/// of the next output time.
+pub(crate) fn begin_integration<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
+    sys: &S,
+    t0: f64,
+    y0: &[f64],
+    f0: &mut [f64],
+    t_out: &[f64],
+    stats: &mut Stats,
+    output: &mut F,
+) -> Result<usize, SolveError> {
+    check_finite(sys, t0, y0, "initial state")?;
+    sys.rhs(t0, y0, f0)?;
+    stats.n_rhs += 1;
+    check_finite(sys, t0, f0, "derivative")?;
+    let mut next_out = 0usize;
+    while next_out < t_out.len() && t_out[next_out] <= t0 {
+        output(t0, y0)?;
+        next_out += 1;
+    }
+    Ok(next_out)
+}
+
 /// Start of an adaptive step from `t` with the proposed step `h`: enforces the work budget,
 /// shortens `h` to land on `t_end` (returns whether this is the last step) and fails on step
 /// underflow, naming the component with the largest error of the last attempt.

@@ -1,7 +1,7 @@
 //! Classical 4th-order Runge-Kutta with a fixed step and cubic Hermite dense output
 //! (Hairer, Norsett & Wanner, section II.1 and II.6).
 
-use super::{check_finite, OdeSystem, Options, SolveError, Stats};
+use super::{begin_integration, check_finite, OdeSystem, Options, SolveError, Stats};
 
 pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     sys: &S,
@@ -28,13 +28,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     let mut y1 = vec![0.0; n];
     let mut f1 = vec![0.0; n];
     let mut yi = vec![0.0; n];
-    sys.rhs(t0, &y, &mut k1)?;
-    stats.n_rhs += 1;
-    let mut next_out = 0usize;
-    while next_out < t_out.len() && t_out[next_out] <= t0 {
-        output(t0, &y)?;
-        next_out += 1;
-    }
+    let mut next_out = begin_integration(sys, t0, &y, &mut k1, t_out, &mut stats, &mut output)?;
     for step in 0..steps {
         let t = t0 + step as f64 * h;
         for i in 0..n { yt[i] = y[i] + 0.5 * h * k1[i]; }
