@@ -96,7 +96,9 @@ pub struct Forces {
     pub mount_front: f64,
     pub mount_rear: f64,
     pub seat: f64,
+    /// Lift-rod tension [N] and its direction on E (unit vector from E to F).
     pub lift: f64,
+    pub lift_dir: V2,
     pub strut: StrutState,
     pub s: f64,
     pub sdot: f64,
@@ -299,7 +301,7 @@ impl Model {
         dirs.push(("seat", diff(&k.driver.jz.to_row(), &force_row(cb, k.seat_point.arm, up))));
         if let Some((lower, _, _, e, f)) = &k.hitch {
             // a unit tension along F - E: +u on E (lower link), -u on F (chassis)
-            let u = lift_unit(e, f);
+            let u = lift_rod(e, f).0;
             dirs.push(("lift", diff(&force_row(lower, e.arm, u), &force_row(ch, f.arm, u))));
         }
         // equations: every active coordinate except x_b (no horizontal static force exists)
@@ -427,11 +429,11 @@ impl Model {
             f.strut = strut_eval(&c.strut, f.s, f.sdot, y[Y_VA], y[Y_VB], y[Y_Z]);
         }
         if let (Some((_, _, _, e, fp)), Some((_, _, _, e0, f0p))) = (&k.hitch, &d.hitch) {
-            let l = norm(sub(fp.r, e.r));
-            let l0 = norm(sub(f0p.r, e0.r));
-            let dir = scale(sub(fp.r, e.r), 1.0 / l);
+            let (dir, l) = lift_rod(e, fp);
+            let l0 = lift_rod(e0, f0p).1;
             let rate = dot(dir, sub(fp.v, e.v));
             f.lift = self.pre.lift + c.k_l * (l - l0) + c.c_l * rate;
+            f.lift_dir = dir;
         }
         f
     }
@@ -485,7 +487,7 @@ impl Model {
         k.driver.jz.add_to(f.seat, &mut r);
         on_cabin.add(k.seat_point.arm, [0.0, -f.seat]);
         if let Some((lower, _, _, e, fp)) = &k.hitch {
-            let u = scale(lift_unit(e, fp), f.lift);
+            let u = scale(f.lift_dir, f.lift);
             let mut on_lower = Wrench::default();
             on_lower.add(e.arm, u);
             on_lower.apply(lower, &mut r);
@@ -744,7 +746,7 @@ impl Model {
         }
         e += el((k.seat_point.r[1] - d.seat_point.r[1]) - (k.driver.r[1] - d.driver.r[1]), self.pre.seat, c.k_d);
         if let (Some((_, _, _, ee, fp)), Some((_, _, _, e0, f0p))) = (&k.hitch, &d.hitch) {
-            let dl = norm(sub(fp.r, ee.r)) - norm(sub(f0p.r, e0.r));
+            let dl = lift_rod(ee, fp).1 - lift_rod(e0, f0p).1;
             e += el(dl, self.pre.lift, c.k_l);
         }
         if sw.front_suspension {
@@ -769,9 +771,10 @@ fn diff(a: &Row, b: &Row) -> Row {
     r
 }
 
-/// Unit vector from the lift-rod end E on the lower link to the lift-arm point F: the direction
-/// of the rod tension on E.
-fn lift_unit(e: &Loc, f: &Loc) -> V2 {
+/// The lift rod from its end E on the lower link to the lift-arm point F: the unit vector E -> F
+/// (the direction of the rod tension on E) and the length [m].
+fn lift_rod(e: &Loc, f: &Loc) -> (V2, f64) {
     let d = sub(f.r, e.r);
-    scale(d, 1.0 / norm(d))
+    let l = norm(d);
+    (scale(d, 1.0 / l), l)
 }
