@@ -102,7 +102,19 @@ pub struct Forces {
     pub strut: StrutState,
     pub s: f64,
     pub sdot: f64,
+    /// Which non-smooth elements are engaged ([`REGIME_FRONT_TYRE`], ...): where it changes the
+    /// forces may jump (a tyre landing or a stop engaging with its damper term).
+    pub regime: u32,
 }
+
+/// [`Forces::regime`] bits: front tyre in contact (its spring force positive).
+pub const REGIME_FRONT_TYRE: u32 = 1;
+/// Rear tyre in contact.
+pub const REGIME_REAR_TYRE: u32 = 2;
+/// Strut on its compression stop (deflection beyond the compression travel).
+pub const REGIME_STOP_COMPRESSION: u32 = 4;
+/// Strut on its extension stop.
+pub const REGIME_STOP_EXTENSION: u32 = 8;
 
 #[derive(Clone, Debug)]
 pub struct ModelError {
@@ -396,18 +408,22 @@ impl Model {
         let sw = c.sw;
         let d = self.design();
         let mut f = Forces::default();
-        let tyre = |contact: &Loc, design: &Loc, z: (f64, f64), f0: f64, kt: f64, ct: f64| -> f64 {
+        // (force, in contact)
+        let tyre = |contact: &Loc, design: &Loc, z: (f64, f64), f0: f64, kt: f64, ct: f64| -> (f64, bool) {
             let defl = z.0 - (contact.r[1] - design.r[1]);
             let rate = z.1 - contact.v[1];
             let spring = f0 + kt * defl;
             if spring <= 0.0 {
-                0.0
+                (0.0, false)
             } else {
-                (spring + ct * rate).max(0.0)
+                ((spring + ct * rate).max(0.0), true)
             }
         };
-        f.tyre_front = tyre(&k.front_contact, &d.front_contact, road.front.eval(t), self.pre.tyre_front, c.k_tf, c.c_tf);
-        f.tyre_rear = tyre(&k.rear_contact, &d.rear_contact, road.rear.eval(t), self.pre.tyre_rear, c.k_tr, c.c_tr);
+        let (front, on_f) = tyre(&k.front_contact, &d.front_contact, road.front.eval(t), self.pre.tyre_front, c.k_tf, c.c_tf);
+        let (rear, on_r) = tyre(&k.rear_contact, &d.rear_contact, road.rear.eval(t), self.pre.tyre_rear, c.k_tr, c.c_tr);
+        f.tyre_front = front;
+        f.tyre_rear = rear;
+        f.regime = if on_f { REGIME_FRONT_TYRE } else { 0 } | if on_r { REGIME_REAR_TYRE } else { 0 };
         f.fx_front = -c.kx_f * y[Y_EF];
         f.fx_rear = -c.kx_r * y[Y_ER];
         // a vertical spring-damper between a lower and an upper end, given as (position,
@@ -427,6 +443,11 @@ impl Model {
             f.s = (k.axle.r[1] - d.axle.r[1]) - (k.strut_top.r[1] - d.strut_top.r[1]);
             f.sdot = k.axle.v[1] - k.strut_top.v[1];
             f.strut = strut_eval(&c.strut, f.s, f.sdot, y[Y_VA], y[Y_VB], y[Y_Z]);
+            if f.s > c.strut.travel_c {
+                f.regime |= REGIME_STOP_COMPRESSION;
+            } else if f.s < -c.strut.travel_e {
+                f.regime |= REGIME_STOP_EXTENSION;
+            }
         }
         if let (Some((_, _, _, e, fp)), Some((_, _, _, e0, f0p))) = (&k.hitch, &d.hitch) {
             let (dir, l) = lift_rod(e, fp);
@@ -512,14 +533,15 @@ impl Model {
         Ok((k, f))
     }
 
-    /// Right-hand side dy/dt only (the integrators' hot path).
+    /// Right-hand side dy/dt only (the integrators' hot path); returns the regime of the
+    /// non-smooth elements ([`Forces::regime`]).
     #[inline]
-    pub fn rhs(&self, t: f64, y: &[f64], road: &RoadInput, dy: &mut [f64]) -> Result<(), ModelError> {
+    pub fn rhs(&self, t: f64, y: &[f64], road: &RoadInput, dy: &mut [f64]) -> Result<u32, ModelError> {
         let k = self.kin(y);
         if k.hitch_failed {
             return Err(self.hitch_error(y));
         }
-        self.finish(t, y, road, &k, dy).map(|_| ())
+        self.finish(t, y, road, &k, dy).map(|f| f.regime)
     }
 
     #[inline]
@@ -570,7 +592,8 @@ impl Model {
     /// rates of `y` given, solve y_I = c + g f_I for the implicit states (entering as c), in
     /// closed form for the bristle and by [`gas_volumes_implicit`] for the gas volumes (started
     /// from c + g dy, the predictor the solver passes in `dy`), then evaluate dy = f(t, y).
-    pub fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], road: &RoadInput, dy: &mut [f64]) -> Result<(), ModelError> {
+    /// Returns the regime as [`Model::rhs`].
+    pub fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], road: &RoadInput, dy: &mut [f64]) -> Result<u32, ModelError> {
         let k = self.kin(y);
         if k.hitch_failed {
             return Err(self.hitch_error(y));
@@ -597,7 +620,7 @@ impl Model {
                 }
             }
         }
-        self.finish(t, y, road, &k, dy).map(|_| ())
+        self.finish(t, y, road, &k, dy).map(|f| f.regime)
     }
 
     /// Which of the NY states evolve in this configuration (the others stay at their
@@ -661,7 +684,8 @@ impl Model {
         Ok(())
     }
 
-    /// Output channels (see [`CHANNELS`]) at time t and state y.
+    /// Output channels (see [`CHANNELS`]) at time t and state y, with the accelerations of
+    /// the equations of motion.
     pub fn outputs(&self, t: f64, y: &[f64], road: &RoadInput, out: &mut [f64]) -> Result<(), ModelError> {
         let mut dy = [0.0; NY];
         let k = self.kin(y);
@@ -669,7 +693,24 @@ impl Model {
             return Err(self.hitch_error(y));
         }
         let f = self.finish(t, y, road, &k, &mut dy)?;
-        let qdd = &dy[NQ..2 * NQ];
+        self.channels(y, &k, &f, &dy[NQ..2 * NQ], out);
+        Ok(())
+    }
+
+    /// Output channels at time t and state y with the generalised accelerations `qdd` given
+    /// (a run takes them from the derivative of the integrator's dense output, docs/model.md
+    /// section 8): the element forces are evaluated at (t, y), the mass matrix is not.
+    pub fn outputs_with(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, out: &mut [f64]) -> Result<(), ModelError> {
+        let k = self.kin(y);
+        if k.hitch_failed {
+            return Err(self.hitch_error(y));
+        }
+        let f = self.forces(t, y, &k, road);
+        self.channels(y, &k, &f, qdd, out);
+        Ok(())
+    }
+
+    fn channels(&self, y: &[f64], k: &Kin, f: &Forces, qdd: &[f64], out: &mut [f64]) {
         let acc = |p: &Point| -> V2 { [p.jx.dot(qdd) + p.g[0], p.jz.dot(qdd) + p.g[1]] };
         let aacc = |fr: &Frame| -> f64 { fr.ja.dot(qdd) + fr.ga };
         out[0] = acc(&k.driver)[1];
@@ -711,7 +752,6 @@ impl Model {
         out[28] = f.mount_rear;
         out[29] = f.seat;
         out[30] = f.lift;
-        Ok(())
     }
 
     /// Total mechanical energy [J] relative to the static equilibrium: kinetic, gravity, elastic

@@ -1,15 +1,64 @@
 //! A run: the model over a road, integrated from the static equilibrium, sampled at a fixed rate.
 
+use std::cell::Cell;
+
 use rayon::prelude::*;
 
+use crate::kinematics::NQ;
 use crate::model::{Model, ModelError, CHANNELS, NY, STATE_NAMES, Y_VA, Y_VB, Y_Z};
 use crate::road::RoadInput;
 use crate::solver::{integrate, Method, OdeSystem, Options, SolveError, Stats};
 
-/// The model driven by a road, as an ODE system.
+/// The model driven by a road, as an ODE system. It logs the regime of the non-smooth elements
+/// ([`crate::model::Forces::regime`]) of every evaluation, so that a run can tell the steps
+/// over which the forces may have jumped ([`Driven::take_switched`]).
 pub struct Driven<'a> {
     pub model: &'a Model,
     pub road: &'a RoadInput,
+    log: Cell<RegimeLog>,
+}
+
+/// Evaluations so far, and the union and intersection of their regimes since the last
+/// [`Driven::take_switched`].
+#[derive(Clone, Copy, Debug)]
+struct RegimeLog {
+    evals: u64,
+    any: u32,
+    all: u32,
+    last: u32,
+}
+
+impl<'a> Driven<'a> {
+    pub fn new(model: &'a Model, road: &'a RoadInput) -> Self {
+        Driven { model, road, log: Cell::new(RegimeLog { evals: 0, any: 0, all: u32::MAX, last: 0 }) }
+    }
+
+    #[inline(always)]
+    fn record(&self, regime: u32) {
+        let mut l = self.log.get();
+        l.evals += 1;
+        l.any |= regime;
+        l.all &= regime;
+        l.last = regime;
+        self.log.set(l);
+    }
+
+    /// Number of evaluations of f so far.
+    pub fn evals(&self) -> u64 {
+        self.log.get().evals
+    }
+
+    /// Whether the evaluations since the previous call saw more than one regime (an element
+    /// switched), then restart the log from the regime of the latest evaluation (the start of
+    /// the next step).
+    pub fn take_switched(&self) -> bool {
+        let mut l = self.log.get();
+        let switched = l.any != l.all && l.evals > 0;
+        l.any = l.last;
+        l.all = l.last;
+        self.log.set(l);
+        switched
+    }
 }
 
 fn to_solve(t: f64, e: ModelError) -> SolveError {
@@ -22,7 +71,9 @@ impl<'a> OdeSystem for Driven<'a> {
     }
     #[inline]
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), SolveError> {
-        self.model.rhs(t, y, self.road, dy).map_err(|e| to_solve(t, e))
+        let regime = self.model.rhs(t, y, self.road, dy).map_err(|e| to_solve(t, e))?;
+        self.record(regime);
+        Ok(())
     }
     fn check(&self, t: f64, y: &[f64]) -> Result<(), SolveError> {
         self.model.check_state(y).map_err(|e| to_solve(t, e))
@@ -35,7 +86,9 @@ impl<'a> OdeSystem for Driven<'a> {
     }
     #[inline]
     fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], dy: &mut [f64]) -> Result<(), SolveError> {
-        self.model.implicit_stage(t, g, y, self.road, dy).map_err(|e| to_solve(t, e))
+        let regime = self.model.implicit_stage(t, g, y, self.road, dy).map_err(|e| to_solve(t, e))?;
+        self.record(regime);
+        Ok(())
     }
 }
 
@@ -154,7 +207,7 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
     let nch = CHANNELS.len();
     let mut channels = vec![0.0; nch * n];
     let mut states = vec![0.0; NY * n];
-    let sys = Driven { model, road };
+    let sys = Driven::new(model, road);
     let opts = Options {
         method: o.method,
         rtol: o.rtol,
@@ -166,8 +219,22 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
     };
     let mut k = 0usize;
     let mut buf = vec![0.0; nch];
-    let stats = integrate(&sys, 0.0, y0, t_out[n - 1], &t_out, &opts, |t, y| {
-        model.outputs(t, y, road, &mut buf).map_err(|e| to_solve(t, e))?;
+    // The accelerations of an output are the derivative of the dense output of the rates
+    // (docs/model.md section 8), unless the forces may have jumped within the step the output
+    // falls in: then the equations of motion are evaluated at the output. The outputs of one
+    // step come one after the other with no evaluation between them.
+    let (mut seen, mut switched) = (u64::MAX, true);
+    let stats = integrate(&sys, 0.0, y0, t_out[n - 1], &t_out, &opts, |t, y, yp| {
+        if sys.evals() != seen {
+            seen = sys.evals();
+            switched = sys.take_switched();
+        }
+        if switched {
+            model.outputs(t, y, road, &mut buf)
+        } else {
+            model.outputs_with(t, y, &yp[NQ..2 * NQ], road, &mut buf)
+        }
+        .map_err(|e| to_solve(t, e))?;
         for (c, v) in buf.iter().enumerate() {
             if !v.is_finite() {
                 return Err(SolveError { message: format!("non-finite output {v}"), time: t, quantity: CHANNELS[c].into() });

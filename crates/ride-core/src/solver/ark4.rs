@@ -68,7 +68,7 @@ pub const BI: [[f64; 3]; STAGES] = [
     [-11397109935349.0 / 6675773540249.0, 3843.0 / 706.0, -17219254887155.0 / 4939391667607.0],
 ];
 
-pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
+pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
     y0: &[f64],
@@ -93,6 +93,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     let mut f1 = vec![0.0; n];
     let mut err = vec![0.0; n];
     let mut yi = vec![0.0; n];
+    let mut ypi = vec![0.0; n];
     let mut next_out = begin_integration(sys, t0, &y, &mut k[0], t_out, &mut stats, &mut output)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k[0], opts, 4, &mut stats)? };
     // the controller's exponents for an error estimate of order 4 (embedded order 3)
@@ -164,17 +165,22 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
                 let to = t_out[next_out];
                 let th = (to - t) / h;
                 let mut w = [0.0; STAGES];
+                let mut wp = [0.0; STAGES];
                 for j in 0..STAGES {
                     w[j] = h * th * (BI[j][0] + th * (BI[j][1] + th * BI[j][2]));
+                    wp[j] = BI[j][0] + th * (2.0 * BI[j][1] + th * 3.0 * BI[j][2]);
                 }
                 for i in 0..n {
                     let mut acc = y[i];
+                    let mut accp = 0.0;
                     for j in 0..STAGES {
                         acc += w[j] * k[j][i];
+                        accp += wp[j] * k[j][i];
                     }
                     yi[i] = acc;
+                    ypi[i] = accp;
                 }
-                output(to, &yi)?;
+                output(to, &yi, &ypi)?;
                 next_out += 1;
             }
             std::mem::swap(&mut k[0], &mut f1);

@@ -1,6 +1,8 @@
 //! Dormand-Prince 5(4) embedded Runge-Kutta pair (Dormand & Prince 1980) with the PI step-size
 //! controller and the 4th-order continuous extension described by Hairer, Norsett & Wanner,
-//! "Solving Ordinary Differential Equations I", 2nd ed., section II.5-II.6.
+//! "Solving Ordinary Differential Equations I", 2nd ed., section II.5-II.6. The extension
+//! interpolates y and f = y' at both ends of a step (Hermite); the outputs' derivative is its
+//! time derivative.
 
 use super::{begin_integration, begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
 
@@ -41,7 +43,7 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
-pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
+pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
     y0: &[f64],
@@ -61,6 +63,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     let mut err = vec![0.0; n];
     let mut rc = vec![0.0; 5 * n];
     let mut yi = vec![0.0; n];
+    let mut ypi = vec![0.0; n];
     let mut next_out = begin_integration(sys, t0, &y, &mut k1, t_out, &mut stats, &mut output)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k1, opts, 5, &mut stats)? };
     let mut control = PiController::new(5.0);
@@ -106,10 +109,18 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
                 let to = t_out[next_out];
                 let th = (to - t) / h;
                 let th1 = 1.0 - th;
+                let inv_h = 1.0 / h;
                 for i in 0..n {
-                    yi[i] = rc[i] + th * (rc[n + i] + th1 * (rc[2 * n + i] + th * (rc[3 * n + i] + th1 * rc[4 * n + i])));
+                    // u = r0 + th (r1 + th1 (r2 + th (r3 + th1 r4))) and its derivative in th
+                    let c = rc[3 * n + i] + th1 * rc[4 * n + i];
+                    let b = rc[2 * n + i] + th * c;
+                    let a = rc[n + i] + th1 * b;
+                    let db = c - th * rc[4 * n + i];
+                    let da = th1 * db - b;
+                    yi[i] = rc[i] + th * a;
+                    ypi[i] = (a + th * da) * inv_h;
                 }
-                output(to, &yi)?;
+                output(to, &yi, &ypi)?;
                 next_out += 1;
             }
             std::mem::swap(&mut k1, &mut k7);

@@ -1,8 +1,10 @@
 //! Integrators and their contract.
 //!
 //! Contract (after scipy's `integrate._ivp`): a solver advances `y' = f(t, y)` from `t0` to
-//! `t_end` and calls `output(t, y)` at every requested output time, in increasing order, with
-//! the state interpolated by the method's own dense output. The adaptive methods keep the local
+//! `t_end` and calls `output(t, y, yp)` at every requested output time, in increasing order,
+//! with the state `y` interpolated by the method's own dense output and `yp` the time
+//! derivative of that interpolant (at `t0`, and for the Hermite outputs of Dopri5 and Rk4 at
+//! every step end, exactly f(t, y)). The adaptive methods keep the local
 //! error estimate `err_i` of every accepted step within `atol_i + rtol * max(|y_i|, |y_new,i|)`
 //! in the RMS norm. A step size below `h_min` (step underflow), a non-finite state or
 //! derivative, a failing physical check or exhausting `max_steps` stops the integration with a
@@ -186,7 +188,7 @@ impl PiController {
 /// Start of an integration from (t0, y0): checks the initial state, evaluates f(t0, y0) into
 /// `f0` and checks it, and delivers the outputs requested at or before t0. Returns the index
 /// of the next output time.
-pub(crate) fn begin_integration<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
+pub(crate) fn begin_integration<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
     y0: &[f64],
@@ -201,7 +203,7 @@ pub(crate) fn begin_integration<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<()
     check_finite(sys, t0, f0, "derivative")?;
     let mut next_out = 0usize;
     while next_out < t_out.len() && t_out[next_out] <= t0 {
-        output(t0, y0)?;
+        output(t0, y0, f0)?;
         next_out += 1;
     }
     Ok(next_out)
@@ -253,7 +255,7 @@ pub(crate) fn worst_component<S: OdeSystem>(sys: &S, err: &[f64], y0: &[f64], y1
 
 /// Integrate with the chosen method; `output` is called at each time of `t_out` (sorted, within
 /// [t0, t_end]).
-pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
+pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
     y0: &[f64],

@@ -3,7 +3,7 @@
 
 use super::{begin_integration, check_finite, OdeSystem, Options, SolveError, Stats};
 
-pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
+pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
     y0: &[f64],
@@ -28,6 +28,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
     let mut y1 = vec![0.0; n];
     let mut f1 = vec![0.0; n];
     let mut yi = vec![0.0; n];
+    let mut ypi = vec![0.0; n];
     let mut next_out = begin_integration(sys, t0, &y, &mut k1, t_out, &mut stats, &mut output)?;
     for step in 0..steps {
         let t = t0 + step as f64 * h;
@@ -49,10 +50,13 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64]) -> Result<(), SolveError>>(
         while next_out < t_out.len() && t_out[next_out] <= t_new {
             let s = (t_out[next_out] - t) / h;
             let (h00, h10, h01, h11) = (2.0 * s * s * s - 3.0 * s * s + 1.0, s * s * s - 2.0 * s * s + s, -2.0 * s * s * s + 3.0 * s * s, s * s * s - s * s);
+            // and their derivatives in s, over h
+            let (d00, d10, d01, d11) = (6.0 * s * s - 6.0 * s, 3.0 * s * s - 4.0 * s + 1.0, -6.0 * s * s + 6.0 * s, 3.0 * s * s - 2.0 * s);
             for i in 0..n {
                 yi[i] = h00 * y[i] + h10 * h * k1[i] + h01 * y1[i] + h11 * h * f1[i];
+                ypi[i] = (d00 * y[i] + d01 * y1[i]) / h + d10 * k1[i] + d11 * f1[i];
             }
-            output(t_out[next_out], &yi)?;
+            output(t_out[next_out], &yi, &ypi)?;
             next_out += 1;
         }
         std::mem::swap(&mut y, &mut y1);

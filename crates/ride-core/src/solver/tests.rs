@@ -22,15 +22,50 @@ fn opts(method: Method, rtol: f64, h0: f64) -> Options {
 }
 
 fn max_error(method: Method, rtol: f64, h0: f64) -> (f64, Stats) {
+    let (e, _, stats) = max_errors(method, rtol, h0);
+    (e, stats)
+}
+
+/// Largest errors of the dense output y and of its derivative yp (the latter over w, the scale
+/// of the derivative) on cos(w t), and the statistics.
+fn max_errors(method: Method, rtol: f64, h0: f64) -> (f64, f64, Stats) {
     let sys = Oscillator { w: 2.0 * std::f64::consts::PI };
     let t_out: Vec<f64> = (0..=200).map(|k| k as f64 * 0.0137).collect();
-    let mut e: f64 = 0.0;
-    let stats = integrate(&sys, 0.0, &[1.0, 0.0], 3.0, &t_out, &opts(method, rtol, h0), |t, y| {
-        e = e.max((y[0] - (sys.w * t).cos()).abs());
+    let (mut e, mut ep): (f64, f64) = (0.0, 0.0);
+    let stats = integrate(&sys, 0.0, &[1.0, 0.0], 3.0, &t_out, &opts(method, rtol, h0), |t, y, yp| {
+        let w = sys.w;
+        e = e.max((y[0] - (w * t).cos()).abs());
+        ep = ep.max((yp[0] + w * (w * t).sin()).abs() / w).max((yp[1] + w * w * (w * t).cos()).abs() / (w * w));
+        if t == 0.0 {
+            assert_eq!(yp, [0.0, -w * w], "the derivative output at t0 is f(t0, y0)");
+        }
         Ok(())
     })
     .unwrap();
-    (e, stats)
+    (e, ep, stats)
+}
+
+#[test]
+fn the_derivative_of_the_dense_output_converges_to_f() {
+    // the outputs' derivative (the interpolant's) approximates y' = f(t, y) between the steps
+    // with an error of the order of the tolerance, and falls with it
+    for method in [Method::Dopri5, Method::Ark4] {
+        let mut prev = f64::INFINITY;
+        for &rtol in &[1e-4, 1e-6, 1e-8] {
+            let (e, ep, _) = max_errors(method, rtol, 0.0);
+            // observed ep / rtol: Dopri5 1.1-2.4 (Hermite 4th-order extension), Ark4 78-620 (its
+            // 3rd-order extension, whose derivative is of 2nd order in the step)
+            let bound = if method == Method::Dopri5 { 10.0 } else { 1000.0 };
+            assert!(ep / rtol < bound, "{method:?}: derivative error {ep} at rtol {rtol} (state {e})");
+            assert!(ep < 0.5 * prev, "{method:?}: derivative error {ep} at rtol {rtol} vs {prev}");
+            prev = ep;
+        }
+    }
+    // the cubic Hermite derivative of Rk4 is 3rd order in the step
+    let (_, ep1, _) = max_errors(Method::Rk4, 0.0, 0.01);
+    let (_, ep2, _) = max_errors(Method::Rk4, 0.0, 0.005);
+    let order = (ep1 / ep2).log2();
+    assert!(order > 2.7, "observed order {order} of the derivative output ({ep1} -> {ep2})");
 }
 
 #[test]
@@ -75,7 +110,7 @@ fn step_underflow_is_an_error_not_nan() {
         }
     }
     let o = Options { method: Method::Dopri5, rtol: 1e-6, atol: vec![1e-9], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-12, max_steps: 100_000 };
-    let r = integrate(&Blowup, 0.0, &[1.0], 2.0, &[], &o, |_, _| Ok(()));
+    let r = integrate(&Blowup, 0.0, &[1.0], 2.0, &[], &o, |_, _, _| Ok(()));
     let e = r.unwrap_err();
     assert!(e.time > 0.9 && e.time < 1.0001, "{e}");
 }
@@ -199,7 +234,7 @@ mod ark {
         let t_out: Vec<f64> = (0..=500).map(|k| k as f64 * 0.02).collect();
         let mut e: f64 = 0.0;
         let o = Options { method, rtol: 1e-6, atol: vec![1e-9; 3], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 10_000_000 };
-        let s = integrate(&sys, 0.0, &[1.0, 0.0, 1.0], 10.0, &t_out, &o, |t, y| {
+        let s = integrate(&sys, 0.0, &[1.0, 0.0, 1.0], 10.0, &t_out, &o, |t, y, _| {
             e = e.max((y[0] - t.cos()).abs()).max((y[2] - t.cos()).abs());
             Ok(())
         })
@@ -231,7 +266,7 @@ mod ark {
     #[test]
     fn auto_is_refused_by_the_integrator() {
         let o = Options { method: Method::Auto, rtol: 1e-6, atol: vec![1e-9; 2], h0: 0.0, h_max: 1.0, h_min: 1e-14, max_steps: 100 };
-        let r = integrate(&Oscillator { w: 1.0 }, 0.0, &[1.0, 0.0], 1.0, &[], &o, |_, _| Ok(()));
+        let r = integrate(&Oscillator { w: 1.0 }, 0.0, &[1.0, 0.0], 1.0, &[], &o, |_, _, _| Ok(()));
         assert!(r.unwrap_err().message.contains("auto"));
     }
 }
