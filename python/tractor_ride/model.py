@@ -85,9 +85,9 @@ class SolverOptions:
         :func:`transfer_rate`, about 1600 1/s), and ``"dopri5"`` otherwise (docs/model.md,
         section 8). The method a run used is in ``res.meta["solver"]["method"]``.
     rtol : float, optional
-        Relative tolerance of the adaptive methods [-]; default the method's: 5e-6 for
+        Relative tolerance of the adaptive methods [-]; default the method's: 2e-5 for
         ``"dopri5"``, 1e-6 for ``"ark4"`` (whose error estimate is of order 3), the two giving
-        the same accuracy on the case-IV runs.
+        about the same accuracy on the case-IV runs (docs/model.md, section 8).
     atol : float, optional
         Absolute tolerance [m, m/s, rad, rad/s; gas volumes relative to their precharge volume];
         default rtol / 50.

@@ -12,7 +12,7 @@ use crate::fourbar::HitchPose;
 use crate::kinematics::*;
 use crate::mass::TreeMass;
 use crate::road::RoadInput;
-use crate::strut::{evaluate as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stop_energy, StrutState};
+use crate::strut::{direction, evaluate as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stop_at, stop_energy, Stop, StrutState};
 use crate::vec2::{dot, norm, scale, sub, V2};
 
 pub const NY: usize = 21;
@@ -102,19 +102,41 @@ pub struct Forces {
     pub strut: StrutState,
     pub s: f64,
     pub sdot: f64,
-    /// Which non-smooth elements are engaged ([`REGIME_FRONT_TYRE`], ...): where it changes the
-    /// forces may jump (a tyre landing or a stop engaging with its damper term).
+    /// The regime the forces were evaluated in ([`REGIME_FRONT_TYRE`], ...: the signs of the
+    /// switching functions, [`Model::switching`]; the held one when given): where it changes
+    /// the forces may jump (a tyre landing, a stop engaging with its damper term) or kink.
     pub regime: u32,
 }
 
-/// [`Forces::regime`] bits: front tyre in contact (its spring force positive).
+/// Number of switching functions ([`Model::switching`]).
+pub const NSW: usize = 9;
+
+/// [`Forces::regime`] bits, one per switching function ([`Model::switching`]): front tyre spring
+/// force positive (the tyre touches the ground).
 pub const REGIME_FRONT_TYRE: u32 = 1;
-/// Rear tyre in contact.
-pub const REGIME_REAR_TYRE: u32 = 2;
-/// Strut on its compression stop (deflection beyond the compression travel).
-pub const REGIME_STOP_COMPRESSION: u32 = 4;
-/// Strut on its extension stop.
-pub const REGIME_STOP_EXTENSION: u32 = 8;
+/// Rear tyre spring force positive.
+pub const REGIME_REAR_TYRE: u32 = 1 << 1;
+/// Strut beyond its compression travel (on the bump stop).
+pub const REGIME_STOP_COMPRESSION: u32 = 1 << 2;
+/// Strut beyond its extension travel (on the rebound stop).
+pub const REGIME_STOP_EXTENSION: u32 = 1 << 3;
+/// Strut compressing (its rate positive; sets |sdot| in the LuGre friction law).
+pub const REGIME_COMPRESSING: u32 = 1 << 4;
+/// Front tyre spring-damper force positive (the tyre pushes; with the spring force positive,
+/// it carries load).
+pub const REGIME_FRONT_PUSHING: u32 = 1 << 5;
+/// Rear tyre spring-damper force positive.
+pub const REGIME_REAR_PUSHING: u32 = 1 << 6;
+/// Bump-stop spring-damper force positive (with the strut beyond its travel, the stop pushes).
+pub const REGIME_BUMP_PUSHING: u32 = 1 << 7;
+/// Rebound-stop spring-damper force negative (with the strut beyond its extension travel, the
+/// stop holds it back).
+pub const REGIME_REBOUND_PUSHING: u32 = 1 << 8;
+
+/// The regime of switching-function values `g` ([`Model::switching`]): bit i set where g_i > 0.
+pub fn regime_of(g: &[f64]) -> u32 {
+    g.iter().enumerate().fold(0, |r, (i, v)| if *v > 0.0 { r | (1 << i) } else { r })
+}
 
 #[derive(Clone, Debug)]
 pub struct ModelError {
@@ -401,29 +423,43 @@ impl Model {
         Ok(())
     }
 
-    /// Element forces at state y and time t.
+    /// Element forces at state y and time t, each element in the regime the state puts it in.
     #[inline(always)]
     pub fn forces(&self, t: f64, y: &[f64], k: &Kin, road: &RoadInput) -> Forces {
+        self.forces_in(t, y, k, road, None)
+    }
+
+    /// Element forces at state y and time t in the regime `lock` ([`Forces::regime`] bits) when
+    /// given: a tyre held in contact (spring and spring-damper force positive) keeps its
+    /// spring-damper law, unclipped, past the points where either vanishes, a tyre held off
+    /// the ground carries nothing, a stop held engaged and pushing keeps its law past its
+    /// contact point ([`crate::strut::stop_law`]), the LuGre law keeps the direction held: the
+    /// smooth continuation of the regime, which the integrator evaluates only up to the switch
+    /// it then locates.
+    /// An integrator that locates the switches holds the regime over a step (docs/model.md
+    /// section 8). `None`: the regime of the state.
+    #[inline(always)]
+    pub fn forces_in(&self, t: f64, y: &[f64], k: &Kin, road: &RoadInput, lock: Option<u32>) -> Forces {
         let c = &self.cfg;
         let sw = c.sw;
         let d = self.design();
         let mut f = Forces::default();
-        // (force, in contact)
-        let tyre = |contact: &Loc, design: &Loc, z: (f64, f64), f0: f64, kt: f64, ct: f64| -> (f64, bool) {
-            let defl = z.0 - (contact.r[1] - design.r[1]);
-            let rate = z.1 - contact.v[1];
-            let spring = f0 + kt * defl;
-            if spring <= 0.0 {
-                (0.0, false)
-            } else {
-                ((spring + ct * rate).max(0.0), true)
-            }
+        // (force, spring force, spring-damper force): the tyre carries load while its spring
+        // force is positive, and pushes only (held in contact: while both are)
+        let tyre = |contact: &Loc, design: &Loc, z: (f64, f64), f0: f64, kt: f64, ct: f64, bits: u32| -> (f64, f64, f64) {
+            let spring = f0 + kt * (z.0 - (contact.r[1] - design.r[1]));
+            let law = spring + ct * (z.1 - contact.v[1]);
+            // held: the law of the regime continued smoothly (unclipped) past its switches
+            let force = match lock {
+                Some(r) => if r & bits == bits { law } else { 0.0 },
+                None => if spring > 0.0 { law.max(0.0) } else { 0.0 },
+            };
+            (force, spring, law)
         };
-        let (front, on_f) = tyre(&k.front_contact, &d.front_contact, road.front.eval(t), self.pre.tyre_front, c.k_tf, c.c_tf);
-        let (rear, on_r) = tyre(&k.rear_contact, &d.rear_contact, road.rear.eval(t), self.pre.tyre_rear, c.k_tr, c.c_tr);
+        let (front, spring_f, law_f) = tyre(&k.front_contact, &d.front_contact, road.front.eval(t), self.pre.tyre_front, c.k_tf, c.c_tf, REGIME_FRONT_TYRE | REGIME_FRONT_PUSHING);
+        let (rear, spring_r, law_r) = tyre(&k.rear_contact, &d.rear_contact, road.rear.eval(t), self.pre.tyre_rear, c.k_tr, c.c_tr, REGIME_REAR_TYRE | REGIME_REAR_PUSHING);
         f.tyre_front = front;
         f.tyre_rear = rear;
-        f.regime = if on_f { REGIME_FRONT_TYRE } else { 0 } | if on_r { REGIME_REAR_TYRE } else { 0 };
         f.fx_front = -c.kx_f * y[Y_EF];
         f.fx_rear = -c.kx_r * y[Y_ER];
         // a vertical spring-damper between a lower and an upper end, given as (position,
@@ -442,13 +478,27 @@ impl Model {
         if sw.front_suspension {
             f.s = (k.axle.r[1] - d.axle.r[1]) - (k.strut_top.r[1] - d.strut_top.r[1]);
             f.sdot = k.axle.v[1] - k.strut_top.v[1];
-            f.strut = strut_eval(&c.strut, f.s, f.sdot, y[Y_VA], y[Y_VB], y[Y_Z]);
-            if f.s > c.strut.travel_c {
-                f.regime |= REGIME_STOP_COMPRESSION;
-            } else if f.s < -c.strut.travel_e {
-                f.regime |= REGIME_STOP_EXTENSION;
-            }
+            let (bump, rebound) = (REGIME_STOP_COMPRESSION | REGIME_BUMP_PUSHING, REGIME_STOP_EXTENSION | REGIME_REBOUND_PUSHING);
+            let stop = match lock {
+                Some(r) if r & bump == bump => Stop::Bump,
+                Some(r) if r & rebound == rebound => Stop::Rebound,
+                Some(_) => Stop::Free,
+                None => stop_at(&c.strut, f.s),
+            };
+            let dir = match lock {
+                Some(r) => if r & REGIME_COMPRESSING != 0 { 1.0 } else { -1.0 },
+                None => direction(f.sdot),
+            };
+            f.strut = strut_eval(&c.strut, f.s, f.sdot, y[Y_VA], y[Y_VB], y[Y_Z], stop, dir, lock.is_some());
         }
+        f.regime = match lock {
+            Some(r) => r,
+            None => {
+                let mut g = [0.0; NSW];
+                self.switch_values(spring_f, law_f, spring_r, law_r, f.s, f.sdot, &mut g);
+                regime_of(&g)
+            }
+        };
         if let (Some((_, _, _, e, fp)), Some((_, _, _, e0, f0p))) = (&k.hitch, &d.hitch) {
             let (dir, l) = lift_rod(e, fp);
             let l0 = lift_rod(e0, f0p).1;
@@ -457,6 +507,72 @@ impl Model {
             f.lift_dir = dir;
         }
         f
+    }
+
+    /// Switching functions at (t, y) into `g` ([`NSW`] values, continuous in the state; the
+    /// regime [`regime_of`] has bit i set where g_i > 0, the `REGIME_*` bits): the spring
+    /// forces of the front and rear tyres [N] (in contact while positive), the strut
+    /// compression beyond the compression travel s - travel_c and beyond the extension travel
+    /// -travel_e - s [m] (on the stop while positive), with LuGre friction the strut rate sdot
+    /// [m/s] (compressing while positive: the direction of the LuGre law, which has |sdot|),
+    /// the spring-damper forces of the tyres [N] and of the bump stop (and minus that of the
+    /// rebound stop) [N], positive while they push (where they reach zero the force law
+    /// is clipped: a kink in the force). -1 for the elements absent from the configuration.
+    pub fn switching(&self, t: f64, y: &[f64], road: &RoadInput, g: &mut [f64]) -> Result<(), ModelError> {
+        // the few points needed, as [`Model::kin`] places them (the chassis frame, the hub
+        // and the contacts; the axle height is z0 + z_e)
+        let c = &self.cfg;
+        let d = self.design();
+        let q = &y[0..NQ];
+        let qd = &y[NQ..2 * NQ];
+        let chassis = chassis_frame(q, qd, [0.0, 0.0]);
+        let hub = chassis.locate(c.p_front_hub);
+        let axle_z = c.p_front_hub[1] + q[QZE];
+        let front_z = if c.sw.front_suspension {
+            axle_z - (c.p_front_hub[1] - c.p_front_contact[1])
+        } else {
+            chassis.locate(c.p_front_contact).r[1]
+        };
+        let front_v = if c.sw.front_suspension { qd[QZE] } else { chassis.locate(c.p_front_contact).v[1] };
+        let rear = chassis.locate(c.p_rear_contact);
+        let (zf, zf_rate) = road.front.eval(t);
+        let (zr, zr_rate) = road.rear.eval(t);
+        let spring_f = self.pre.tyre_front + c.k_tf * (zf - (front_z - d.front_contact.r[1]));
+        let spring_r = self.pre.tyre_rear + c.k_tr * (zr - (rear.r[1] - d.rear_contact.r[1]));
+        let law_f = spring_f + c.c_tf * (zf_rate - front_v);
+        let law_r = spring_r + c.c_tr * (zr_rate - rear.v[1]);
+        let s = (axle_z - d.axle.r[1]) - (hub.r[1] - d.strut_top.r[1]);
+        let sdot = qd[QZE] - hub.v[1];
+        self.switch_values(spring_f, law_f, spring_r, law_r, s, sdot, g);
+        if !(g[..NSW].iter().all(|v| v.is_finite())) {
+            return Err(ModelError { message: "non-finite switching function".into(), quantity: "regime".into() });
+        }
+        Ok(())
+    }
+
+    /// The switching functions ([`Model::switching`]) from the tyre spring and spring-damper
+    /// forces [N] and the strut compression s [m] and rate sdot [m/s].
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn switch_values(&self, spring_f: f64, law_f: f64, spring_r: f64, law_r: f64, s: f64, sdot: f64, g: &mut [f64]) {
+        let c = &self.cfg;
+        let p = &c.strut;
+        g[0] = spring_f;
+        g[1] = spring_r;
+        g[5] = law_f;
+        g[6] = law_r;
+        if c.sw.front_suspension {
+            g[2] = s - p.travel_c;
+            g[3] = -p.travel_e - s;
+            // direction 0 counts as compressing
+            g[4] = if c.sw.friction && c.sw.lugre { if sdot == 0.0 { f64::MIN_POSITIVE } else { sdot } } else { -1.0 };
+            g[7] = p.k_stop * (s - p.travel_c) + p.c_stop * sdot;
+            g[8] = -(p.k_stop * (s + p.travel_e) + p.c_stop * sdot);
+        } else {
+            for i in [2, 3, 4, 7, 8] {
+                g[i] = -1.0;
+            }
+        }
     }
 
     /// Generalised forces of the elements and gravity with the convective terms moved to the
@@ -529,7 +645,7 @@ impl Model {
     /// Right-hand side dy/dt; also returns the kinematics and the element forces.
     pub fn derivatives(&self, t: f64, y: &[f64], road: &RoadInput, dy: &mut [f64]) -> Result<(Kin, Forces), ModelError> {
         let k = self.kinematics(y)?;
-        let f = self.finish(t, y, road, &k, dy)?;
+        let f = self.finish(t, y, road, &k, dy, None)?;
         Ok((k, f))
     }
 
@@ -537,16 +653,22 @@ impl Model {
     /// non-smooth elements ([`Forces::regime`]).
     #[inline]
     pub fn rhs(&self, t: f64, y: &[f64], road: &RoadInput, dy: &mut [f64]) -> Result<u32, ModelError> {
+        self.rhs_in(t, y, road, dy, None)
+    }
+
+    /// [`Model::rhs`] with the regime held at `lock` ([`Model::forces_in`]).
+    #[inline]
+    pub fn rhs_in(&self, t: f64, y: &[f64], road: &RoadInput, dy: &mut [f64], lock: Option<u32>) -> Result<u32, ModelError> {
         let k = self.kin(y);
         if k.hitch_failed {
             return Err(self.hitch_error(y));
         }
-        self.finish(t, y, road, &k, dy).map(|f| f.regime)
+        self.finish(t, y, road, &k, dy, lock).map(|f| f.regime)
     }
 
     #[inline]
-    fn finish(&self, t: f64, y: &[f64], road: &RoadInput, k: &Kin, dy: &mut [f64]) -> Result<Forces, ModelError> {
-        let f = self.forces(t, y, k, road);
+    fn finish(&self, t: f64, y: &[f64], road: &RoadInput, k: &Kin, dy: &mut [f64], lock: Option<u32>) -> Result<Forces, ModelError> {
+        let f = self.forces_in(t, y, k, road, lock);
         let (m, mut r) = self.assemble(k, &f);
         if !m.solve(&mut r) {
             return Err(ModelError { message: "mass matrix is not positive definite".into(), quantity: "mass_matrix".into() });
@@ -592,8 +714,8 @@ impl Model {
     /// rates of `y` given, solve y_I = c + g f_I for the implicit states (entering as c), in
     /// closed form for the bristle and by [`gas_volumes_implicit`] for the gas volumes (started
     /// from c + g dy, the predictor the solver passes in `dy`), then evaluate dy = f(t, y).
-    /// Returns the regime as [`Model::rhs`].
-    pub fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], road: &RoadInput, dy: &mut [f64]) -> Result<u32, ModelError> {
+    /// Returns the regime as [`Model::rhs`]; `lock` as [`Model::rhs_in`].
+    pub fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], road: &RoadInput, dy: &mut [f64], lock: Option<u32>) -> Result<u32, ModelError> {
         let k = self.kin(y);
         if k.hitch_failed {
             return Err(self.hitch_error(y));
@@ -603,7 +725,11 @@ impl Model {
             let sdot = k.axle.v[1] - k.strut_top.v[1];
             let p = &self.cfg.strut;
             if sw.friction && sw.lugre {
-                y[Y_Z] = lugre_implicit(p, sdot, y[Y_Z], g);
+                let dir = match lock {
+                    Some(r) => if r & REGIME_COMPRESSING != 0 { 1.0 } else { -1.0 },
+                    None => direction(sdot),
+                };
+                y[Y_Z] = lugre_implicit(p, sdot, y[Y_Z], g, dir);
             }
             // predictor: the known part plus g times the rate the solver passes in dy
             let guess = y[Y_VA] + g * dy[Y_VA];
@@ -620,7 +746,7 @@ impl Model {
                 }
             }
         }
-        self.finish(t, y, road, &k, dy).map(|f| f.regime)
+        self.finish(t, y, road, &k, dy, lock).map(|f| f.regime)
     }
 
     /// Which of the NY states evolve in this configuration (the others stay at their
@@ -687,25 +813,31 @@ impl Model {
     /// Output channels (see [`CHANNELS`]) at time t and state y, with the accelerations of
     /// the equations of motion.
     pub fn outputs(&self, t: f64, y: &[f64], road: &RoadInput, out: &mut [f64]) -> Result<(), ModelError> {
+        self.outputs_in(t, y, road, None, out)
+    }
+
+    /// [`Model::outputs`] in the regime `lock` ([`Model::forces_in`]).
+    pub fn outputs_in(&self, t: f64, y: &[f64], road: &RoadInput, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
         let mut dy = [0.0; NY];
         let k = self.kin(y);
         if k.hitch_failed {
             return Err(self.hitch_error(y));
         }
-        let f = self.finish(t, y, road, &k, &mut dy)?;
+        let f = self.finish(t, y, road, &k, &mut dy, lock)?;
         self.channels(y, &k, &f, &dy[NQ..2 * NQ], out);
         Ok(())
     }
 
     /// Output channels at time t and state y with the generalised accelerations `qdd` given
     /// (a run takes them from the derivative of the integrator's dense output, docs/model.md
-    /// section 8): the element forces are evaluated at (t, y), the mass matrix is not.
-    pub fn outputs_with(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, out: &mut [f64]) -> Result<(), ModelError> {
+    /// section 8): the element forces are evaluated at (t, y) in the regime `lock`
+    /// ([`Model::forces_in`]), the mass matrix is not.
+    pub fn outputs_with(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
         let k = self.kin(y);
         if k.hitch_failed {
             return Err(self.hitch_error(y));
         }
-        let f = self.forces(t, y, &k, road);
+        let f = self.forces_in(t, y, &k, road, lock);
         self.channels(y, &k, &f, qdd, out);
         Ok(())
     }

@@ -5,7 +5,7 @@ use std::cell::Cell;
 use rayon::prelude::*;
 
 use crate::kinematics::NQ;
-use crate::model::{Model, ModelError, CHANNELS, NY, STATE_NAMES, Y_VA, Y_VB, Y_Z};
+use crate::model::{Model, ModelError, CHANNELS, NSW, NY, STATE_NAMES, Y_VA, Y_VB, Y_Z};
 use crate::road::RoadInput;
 use crate::solver::{integrate, Method, OdeSystem, Options, SolveError, Stats};
 
@@ -16,6 +16,8 @@ pub struct Driven<'a> {
     pub model: &'a Model,
     pub road: &'a RoadInput,
     log: Cell<RegimeLog>,
+    /// The regime the integrator holds ([`OdeSystem::hold`]); None: the state's.
+    held: Cell<Option<u32>>,
 }
 
 /// Evaluations so far, and the union and intersection of their regimes since the last
@@ -30,7 +32,12 @@ struct RegimeLog {
 
 impl<'a> Driven<'a> {
     pub fn new(model: &'a Model, road: &'a RoadInput) -> Self {
-        Driven { model, road, log: Cell::new(RegimeLog { evals: 0, any: 0, all: u32::MAX, last: 0 }) }
+        Driven { model, road, log: Cell::new(RegimeLog { evals: 0, any: 0, all: u32::MAX, last: 0 }), held: Cell::new(None) }
+    }
+
+    /// The regime held by the integrator, if any.
+    pub fn held(&self) -> Option<u32> {
+        self.held.get()
     }
 
     #[inline(always)]
@@ -71,7 +78,7 @@ impl<'a> OdeSystem for Driven<'a> {
     }
     #[inline]
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), SolveError> {
-        let regime = self.model.rhs(t, y, self.road, dy).map_err(|e| to_solve(t, e))?;
+        let regime = self.model.rhs_in(t, y, self.road, dy, self.held.get()).map_err(|e| to_solve(t, e))?;
         self.record(regime);
         Ok(())
     }
@@ -86,9 +93,18 @@ impl<'a> OdeSystem for Driven<'a> {
     }
     #[inline]
     fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], dy: &mut [f64]) -> Result<(), SolveError> {
-        let regime = self.model.implicit_stage(t, g, y, self.road, dy).map_err(|e| to_solve(t, e))?;
+        let regime = self.model.implicit_stage(t, g, y, self.road, dy, self.held.get()).map_err(|e| to_solve(t, e))?;
         self.record(regime);
         Ok(())
+    }
+    fn n_switches(&self) -> usize {
+        NSW
+    }
+    fn switches(&self, t: f64, y: &[f64], g: &mut [f64]) -> Result<(), SolveError> {
+        self.model.switching(t, y, self.road, g).map_err(|e| to_solve(t, e))
+    }
+    fn hold(&self, regime: u32) {
+        self.held.set(Some(regime));
     }
 }
 
@@ -107,11 +123,13 @@ pub struct RunOptions {
     pub duration: f64,
 }
 
-/// Default relative tolerance of Dopri5 (docs/model.md section 8).
-pub const RTOL_DOPRI5: f64 = 5e-6;
-/// Default relative tolerance of Ark4: its error estimate is of the embedded 3rd-order solution,
-/// and at 1e-6 it matches the accuracy of Dopri5 at 5e-6 on the case-IV runs (docs/model.md
-/// section 8).
+/// Default relative tolerance of Dopri5 (docs/model.md section 8: with the switches located,
+/// 0.35 % of the RMS pointwise on the case-IV runs, as 5e-6 gave without location).
+pub const RTOL_DOPRI5: f64 = 2e-5;
+/// Default relative tolerance of Ark4: its error estimate is of the embedded 3rd-order solution;
+/// at 1e-6 it gives the accuracy of Dopri5 at 2e-5 on the case-IV runs, and looser values
+/// let a fast friction reversal of the valve-open run err by more than 1 % of the RMS
+/// (docs/model.md section 8).
 pub const RTOL_ARK4: f64 = 1e-6;
 /// Default absolute tolerance as a fraction of the relative one.
 pub const ATOL_PER_RTOL: f64 = 1.0 / 50.0;
@@ -230,9 +248,9 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
             switched = sys.take_switched();
         }
         if switched {
-            model.outputs(t, y, road, &mut buf)
+            model.outputs_in(t, y, road, sys.held(), &mut buf)
         } else {
-            model.outputs_with(t, y, &yp[NQ..2 * NQ], road, &mut buf)
+            model.outputs_with(t, y, &yp[NQ..2 * NQ], road, sys.held(), &mut buf)
         }
         .map_err(|e| to_solve(t, e))?;
         for (c, v) in buf.iter().enumerate() {

@@ -126,10 +126,25 @@ pub fn stribeck(p: &StrutParams, v: f64) -> f64 {
 /// sliding F = sgn(v) g(v) + f_v v, the Stribeck law of eq. 12 (corrected). Returns (F, dz/dt).
 #[inline]
 pub fn lugre_friction(p: &StrutParams, v: f64, z: f64) -> (f64, f64) {
+    lugre_friction_dir(p, v, z, direction(v))
+}
+
+/// Direction of a strut rate: +1 compressing (v >= 0), -1 extending.
+#[inline]
+pub fn direction(v: f64) -> f64 {
+    if v >= 0.0 { 1.0 } else { -1.0 }
+}
+
+/// [`lugre_friction`] with |v| taken as `dir` v: the law of the direction `dir` (+1 or -1),
+/// continued smoothly past a reversal of v (an integrator that locates the reversals holds the
+/// direction over a step, docs/model.md section 8); with `dir` = [`direction`] of v it is
+/// [`lugre_friction`].
+#[inline]
+pub fn lugre_friction_dir(p: &StrutParams, v: f64, z: f64, dir: f64) -> (f64, f64) {
     if !p.friction {
         return (0.0, 0.0);
     }
-    let dz = v - p.sigma0 * v.abs() * z / stribeck(p, v);
+    let dz = v - p.sigma0 * (dir * v) * z / stribeck(p, v);
     (p.sigma0 * z + p.sigma1 * dz + p.f_v * v, dz)
 }
 
@@ -138,15 +153,56 @@ pub fn lugre_steady(p: &StrutParams, v: f64) -> f64 {
     if v == 0.0 { 0.0 } else { v.signum() * stribeck(p, v) / p.sigma0 }
 }
 
+/// The stop a strut at compression `s` [m] is on: the bump stop beyond the compression travel
+/// (s > travel_c), the rebound stop beyond the extension travel (s < -travel_e), or neither.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    Free,
+    Bump,
+    Rebound,
+}
+
+/// The stop engaged at compression `s` [m].
+#[inline]
+pub fn stop_at(p: &StrutParams, s: f64) -> Stop {
+    if s > p.travel_c {
+        Stop::Bump
+    } else if s < -p.travel_e {
+        Stop::Rebound
+    } else {
+        Stop::Free
+    }
+}
+
 /// Bump (s > travel_c) and rebound (s < -travel_e) stop force [N], positive pushing apart;
 /// a stop pushes, never pulls.
 pub fn stop_force(p: &StrutParams, s: f64, sdot: f64) -> f64 {
-    if s > p.travel_c {
-        (p.k_stop * (s - p.travel_c) + p.c_stop * sdot).max(0.0)
-    } else if s < -p.travel_e {
-        (p.k_stop * (s + p.travel_e) + p.c_stop * sdot).min(0.0)
-    } else {
-        0.0
+    stop_force_on(p, s, sdot, stop_at(p, s))
+}
+
+/// Force [N] of the stop `stop` at compression `s` and rate `sdot`, whether or not `s` is beyond
+/// its travel: the spring-damper law of an engaged stop, clipped so that it never pulls, 0 for
+/// [`Stop::Free`]. With `stop` the stop the state is on it is [`stop_force`].
+#[inline]
+pub fn stop_force_on(p: &StrutParams, s: f64, sdot: f64, stop: Stop) -> f64 {
+    match stop {
+        Stop::Bump => stop_law(p, s, sdot, stop).max(0.0),
+        Stop::Rebound => stop_law(p, s, sdot, stop).min(0.0),
+        Stop::Free => 0.0,
+    }
+}
+
+/// The spring-damper law of the stop `stop` [N], unclipped: k_stop (s - travel_c) + c_stop sdot
+/// for the bump stop, k_stop (s + travel_e) + c_stop sdot for the rebound stop, 0 for
+/// [`Stop::Free`]. An integrator that locates the switches holds the regime of a step (stop
+/// engaged and pushing, or not) and evaluates this law, continued smoothly past the switches,
+/// while the stop is held engaged (docs/model.md section 8).
+#[inline]
+pub fn stop_law(p: &StrutParams, s: f64, sdot: f64, stop: Stop) -> f64 {
+    match stop {
+        Stop::Bump => p.k_stop * (s - p.travel_c) + p.c_stop * sdot,
+        Stop::Rebound => p.k_stop * (s + p.travel_e) + p.c_stop * sdot,
+        Stop::Free => 0.0,
     }
 }
 
@@ -252,13 +308,14 @@ pub fn valve9_slope(p: &StrutParams, q: f64, a1: f64, a2: f64) -> f64 {
 
 /// Implicit stage of the LuGre bristle: z solving z = c + g dz/dt(sdot, z), with the bristle
 /// rate dz/dt = v - sigma0 |v| z / g(v) linear in z (see [`lugre_friction`]):
-/// z = (c + g v) / (1 + g sigma0 |v| / g(v)) [m], for a stage coefficient g = gamma h [s].
+/// z = (c + g v) / (1 + g sigma0 |v| / g(v)) [m], for a stage coefficient g = gamma h [s], with
+/// |v| taken as `dir` v ([`lugre_friction_dir`]).
 #[inline]
-pub fn lugre_implicit(p: &StrutParams, sdot: f64, c: f64, g: f64) -> f64 {
+pub fn lugre_implicit(p: &StrutParams, sdot: f64, c: f64, g: f64, dir: f64) -> f64 {
     if !p.friction {
         return c;
     }
-    (c + g * sdot) / (1.0 + g * p.sigma0 * sdot.abs() / stribeck(p, sdot))
+    (c + g * sdot) / (1.0 + g * p.sigma0 * (dir * sdot) / stribeck(p, sdot))
 }
 
 /// Implicit stage of the accumulator gas volumes: (V_A, V_B) [m^3] solving
@@ -316,8 +373,13 @@ pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f
 }
 
 /// Evaluate the strut at compression `s` [m], rate `sdot` [m/s], gas volumes `v_a`, `v_b` [m^3]
-/// and LuGre bristle deflection `z` [m] (ignored by the Stribeck law).
-pub fn evaluate(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: f64) -> StrutState {
+/// and LuGre bristle deflection `z` [m] (ignored by the Stribeck law), on the stop `stop` and in
+/// the direction `dir` of the LuGre law: with `held` false the stop force is
+/// [`stop_force_on`] (with `stop` = [`stop_at`] of `s` and `dir` = [`direction`] of `sdot`,
+/// the strut of the state), with `held` true the regime an integrator holds over a step, the
+/// unclipped [`stop_law`] ([`lugre_friction_dir`]).
+#[allow(clippy::too_many_arguments)]
+pub fn evaluate(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: f64, stop: Stop, dir: f64, held: bool) -> StrutState {
     let p_a = gas_pressure(p.p_a0, p.v_a0, p.n, v_a);
     let p_b = gas_pressure(p.p_b0, p.v_b0, p.n, v_b);
     let a1 = p.a1 * sdot;
@@ -328,8 +390,8 @@ pub fn evaluate(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: f64) 
     let p1 = p_a + orifice_dp(p.r_a, p.qt_a, q_a);
     let p2 = p_b - orifice_dp(p.r_b, p.qt_b, q_b);
     let f_hyd = p1 * p.a1 - p2 * p.a2;
-    let (f_fric, dz) = if p.lugre { lugre_friction(p, sdot, z) } else { (seal_friction(p, sdot), 0.0) };
-    let f_stop = stop_force(p, s, sdot);
+    let (f_fric, dz) = if p.lugre { lugre_friction_dir(p, sdot, z, dir) } else { (seal_friction(p, sdot), 0.0) };
+    let f_stop = if held { stop_law(p, s, sdot, stop) } else { stop_force_on(p, s, sdot, stop) };
     StrutState { p_a, p_b, p1, p2, q_a, q_b, q_9, f_hyd, f_fric, f_stop, force: f_hyd + f_fric + f_stop, dz }
 }
 
@@ -377,7 +439,7 @@ mod tests {
                         let (va, vb) = gas_volumes_implicit(&p, sdot, c_a, c_b, g, f64::NAN).unwrap();
                         let pa = gas_pressure(p.p_a0, p.v_a0, p.n, va);
                         let pb = gas_pressure(p.p_b0, p.v_b0, p.n, vb);
-                        let st = evaluate(&p, 0.0, sdot, va, vb, 0.0);
+                        let st = evaluate(&p, 0.0, sdot, va, vb, 0.0, Stop::Free, direction(sdot), false);
                         assert_eq!((st.p_a, st.p_b), (pa, pb));
                         // V_A = c_A + g dV_A/dt, V_B = c_B + g dV_B/dt with the rates of the run
                         let ra = va - c_a - g * (-st.q_a);
@@ -400,7 +462,7 @@ mod tests {
         let p = params(0.0);
         for &sdot in &[0.0, 1e-4, -0.05, 0.4] {
             for &g in &[1e-6, 1e-3, 0.1] {
-                let z = lugre_implicit(&p, sdot, 1e-5, g);
+                let z = lugre_implicit(&p, sdot, 1e-5, g, direction(sdot));
                 let (_, dz) = lugre_friction(&p, sdot, z);
                 assert!((z - 1e-5 - g * dz).abs() < 1e-15, "{sdot} {g}");
             }

@@ -109,6 +109,7 @@ fn result_dict<'py>(py: Python<'py>, r: RunResult, h_max: f64) -> PyResult<Bound
     s.set_item("n_rejected", r.stats.n_rejected)?;
     s.set_item("h_smallest", r.stats.h_smallest)?;
     s.set_item("h_largest", r.stats.h_largest)?;
+    s.set_item("n_switches", r.stats.n_switches)?;
     s.set_item("h_max", h_max)?;
     s.set_item("method", r.options.method.name())?;
     s.set_item("rtol", r.options.rtol)?;
@@ -214,7 +215,7 @@ impl CoreModel {
     fn strut<'py>(&self, py: Python<'py>, s: f64, sdot: f64, v_a: f64, v_b: f64, z: Option<f64>) -> PyResult<Bound<'py, PyDict>> {
         let p = &self.model.cfg.strut;
         let z = z.unwrap_or_else(|| strut::lugre_steady(p, sdot));
-        let st = strut::evaluate(p, s, sdot, v_a, v_b, z);
+        let st = strut::evaluate(p, s, sdot, v_a, v_b, z, strut::stop_at(p, s), strut::direction(sdot), false);
         let d = PyDict::new(py);
         for (k, v) in [
             ("p_a", st.p_a), ("p_b", st.p_b), ("p1", st.p1), ("p2", st.p2), ("q_a", st.q_a), ("q_b", st.q_b),

@@ -16,6 +16,7 @@
 //! coefficients).
 //! Six evaluations of f per step: stages 2-6 and f(y_{n+1}), the first stage of the next step.
 
+use super::events::Verdict;
 use super::{begin_integration, begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
 
 pub const STAGES: usize = 6;
@@ -94,12 +95,12 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
     let mut err = vec![0.0; n];
     let mut yi = vec![0.0; n];
     let mut ypi = vec![0.0; n];
-    let mut next_out = begin_integration(sys, t0, &y, &mut k[0], t_out, &mut stats, &mut output)?;
+    let (mut next_out, mut sw) = begin_integration(sys, t0, &y, &mut k[0], t_out, &mut stats, &mut output, true)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k[0], opts, 4, &mut stats)? };
     // the controller's exponents for an error estimate of order 4 (embedded order 3)
     let mut control = PiController::new(4.0);
     while t < t_end {
-        let last = begin_step(sys, t, t_end, &mut h, opts, &mut stats, &err, &y, &y1)?;
+        let last = begin_step(sys, t, t_end, &mut h, sw.cut_pending(), opts, &mut stats, &err, &y, &y1)?;
         let mut stage_failed = None;
         for s in 1..STAGES {
             for i in 0..n {
@@ -150,15 +151,44 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
             let e = err_norm(&err, &y, &y1, opts);
             if e.is_finite() { e } else { 1e10 }
         };
-        let accepted = e <= 1.0 && {
+        // the verdict on the switches of a step the error test accepted
+        let verdict = if e <= 1.0 {
             check_finite(sys, t + h, &y1, "state")?;
-            sys.rhs(t + h, &y1, &mut f1)?;
-            stats.n_rhs += 1;
-            check_finite(sys, t + h, &f1, "derivative")?;
-            sys.check(t + h, &y1)?;
-            true
+            Some(if sw.active() {
+                let kr = &k;
+                let yr = &y;
+                sw.check(sys, t, h, &y1, |th, out| {
+                    let mut w = [0.0; STAGES];
+                    for j in 0..STAGES {
+                        w[j] = h * th * (BI[j][0] + th * (BI[j][1] + th * BI[j][2]));
+                    }
+                    for i in 0..n {
+                        out[i] = yr[i] + (0..STAGES).map(|j| w[j] * kr[j][i]).sum::<f64>();
+                    }
+                })?
+            } else {
+                Verdict::Keep
+            })
+        } else {
+            None
         };
-        if accepted {
+        match verdict {
+            Some(Verdict::Cut(hc)) => {
+                // repeat the step up to the first switch
+                stats.n_rejected += 1;
+                h = hc;
+                continue;
+            }
+            Some(Verdict::SwitchedAtStart) => {
+                stats.n_rejected += 1;
+                sys.rhs(t, &y, &mut k[0])?;
+                stats.n_rhs += 1;
+                continue;
+            }
+            _ => {}
+        }
+        if e <= 1.0 {
+            sys.check(t + h, &y1)?;
             stats.accepted(h);
             let t_new = if last { t_end } else { t + h };
             while next_out < t_out.len() && t_out[next_out] <= t_new {
@@ -183,10 +213,18 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                 output(to, &yi, &ypi)?;
                 next_out += 1;
             }
+            // f at the end, in the regime of the next step: the first stage of the next step
+            let (_, resume) = sw.advance(sys, &mut stats);
+            sys.rhs(t_new, &y1, &mut f1)?;
+            stats.n_rhs += 1;
+            check_finite(sys, t_new, &f1, "derivative")?;
             std::mem::swap(&mut k[0], &mut f1);
             std::mem::swap(&mut y, &mut y1);
             t = t_new;
             h = control.accept(e, h, opts.h_max);
+            if let Some(r) = resume {
+                h = h.max(r.min(opts.h_max));
+            }
         } else {
             stats.n_rejected += 1;
             h = control.reject(e, h);

@@ -4,6 +4,7 @@
 //! interpolates y and f = y' at both ends of a step (Hermite); the outputs' derivative is its
 //! time derivative.
 
+use super::events::Verdict;
 use super::{begin_integration, begin_step, check_finite, err_norm, initial_step, OdeSystem, Options, PiController, SolveError, Stats};
 
 const C2: f64 = 1.0 / 5.0;
@@ -64,11 +65,11 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
     let mut rc = vec![0.0; 5 * n];
     let mut yi = vec![0.0; n];
     let mut ypi = vec![0.0; n];
-    let mut next_out = begin_integration(sys, t0, &y, &mut k1, t_out, &mut stats, &mut output)?;
+    let (mut next_out, mut sw) = begin_integration(sys, t0, &y, &mut k1, t_out, &mut stats, &mut output, true)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k1, opts, 5, &mut stats)? };
     let mut control = PiController::new(5.0);
     while t < t_end {
-        let last = begin_step(sys, t, t_end, &mut h, opts, &mut stats, &err, &y, &y1)?;
+        let last = begin_step(sys, t, t_end, &mut h, sw.cut_pending(), opts, &mut stats, &err, &y, &y1)?;
         for i in 0..n { yt[i] = y[i] + h * A21 * k1[i]; }
         sys.rhs(t + C2 * h, &yt, &mut k2)?;
         for i in 0..n { yt[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]); }
@@ -92,8 +93,6 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
         if e <= 1.0 {
             check_finite(sys, t + h, &y1, "state")?;
             check_finite(sys, t + h, &k7, "derivative")?;
-            sys.check(t + h, &y1)?;
-            stats.accepted(h);
             // dense output coefficients
             for i in 0..n {
                 let ydiff = y1[i] - y[i];
@@ -104,6 +103,33 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                 rc[3 * n + i] = ydiff - h * k7[i] - bspl;
                 rc[4 * n + i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
             }
+            let verdict = if sw.active() {
+                sw.check(sys, t, h, &y1, |th, out| {
+                    let th1 = 1.0 - th;
+                    for i in 0..n {
+                        out[i] = rc[i] + th * (rc[n + i] + th1 * (rc[2 * n + i] + th * (rc[3 * n + i] + th1 * rc[4 * n + i])));
+                    }
+                })?
+            } else {
+                Verdict::Keep
+            };
+            match verdict {
+                Verdict::SwitchedAtStart => {
+                    stats.n_rejected += 1;
+                    sys.rhs(t, &y, &mut k1)?;
+                    stats.n_rhs += 1;
+                    continue;
+                }
+                Verdict::Cut(hc) => {
+                    // repeat the step up to the first switch
+                    stats.n_rejected += 1;
+                    h = hc;
+                    continue;
+                }
+                Verdict::Keep | Verdict::KeepAndSwitch => {}
+            };
+            sys.check(t + h, &y1)?;
+            stats.accepted(h);
             let t_new = if last { t_end } else { t + h };
             while next_out < t_out.len() && t_out[next_out] <= t_new {
                 let to = t_out[next_out];
@@ -123,10 +149,20 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                 output(to, &yi, &ypi)?;
                 next_out += 1;
             }
+            let (switched, resume) = sw.advance(sys, &mut stats);
+            if switched {
+                // restart in the new regime
+                sys.rhs(t_new, &y1, &mut k7)?;
+                stats.n_rhs += 1;
+                check_finite(sys, t_new, &k7, "derivative")?;
+            }
             std::mem::swap(&mut k1, &mut k7);
             std::mem::swap(&mut y, &mut y1);
             t = t_new;
             h = control.accept(e, h, opts.h_max);
+            if let Some(r) = resume {
+                h = h.max(r.min(opts.h_max));
+            }
         } else {
             stats.n_rejected += 1;
             h = control.reject(e, h);

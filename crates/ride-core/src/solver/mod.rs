@@ -17,7 +17,10 @@
 
 pub mod ark4;
 pub mod dopri5;
+pub mod events;
 pub mod rk4;
+
+use events::Switching;
 
 /// An ODE system y' = f(t, y).
 pub trait OdeSystem {
@@ -46,6 +49,20 @@ pub trait OdeSystem {
         let _ = g;
         self.rhs(t, y, dy)
     }
+    /// Number of switching functions of a piecewise-smooth system (default 0: smooth). The
+    /// adaptive methods locate their sign changes and hold the regime over each step
+    /// ([`events`]); the fixed-step method ignores them.
+    fn n_switches(&self) -> usize {
+        0
+    }
+    /// The switching functions at (t, y) into `g` (continuous in y; their signs are the
+    /// regime).
+    fn switches(&self, _t: f64, _y: &[f64], _g: &mut [f64]) -> Result<(), SolveError> {
+        Ok(())
+    }
+    /// Evaluate f in the regime `regime` (bit i set: g_i > 0) until told otherwise, whatever
+    /// the signs of g at the state evaluated (the smooth continuation of each regime).
+    fn hold(&self, _regime: u32) {}
 }
 
 #[derive(Clone, Debug)]
@@ -107,6 +124,8 @@ pub struct Stats {
     pub n_rejected: usize,
     pub h_smallest: f64,
     pub h_largest: f64,
+    /// Switches located and made (sign changes of the switching functions, [`events`]).
+    pub n_switches: usize,
 }
 
 pub(crate) fn check_finite<S: OdeSystem>(sys: &S, t: f64, v: &[f64], what: &str) -> Result<(), SolveError> {
@@ -185,9 +204,10 @@ impl PiController {
     }
 }
 
-/// Start of an integration from (t0, y0): checks the initial state, evaluates f(t0, y0) into
-/// `f0` and checks it, and delivers the outputs requested at or before t0. Returns the index
-/// of the next output time.
+/// Start of an integration from (t0, y0): checks the initial state, holds the regime of the
+/// switching functions there (when the system has any and `locate`), evaluates f(t0, y0) into `f0` and
+/// checks it, and delivers the outputs requested at or before t0. Returns the index of the next
+/// output time and the switching state.
 pub(crate) fn begin_integration<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
@@ -196,8 +216,10 @@ pub(crate) fn begin_integration<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> R
     t_out: &[f64],
     stats: &mut Stats,
     output: &mut F,
-) -> Result<usize, SolveError> {
+    locate: bool,
+) -> Result<(usize, Switching), SolveError> {
     check_finite(sys, t0, y0, "initial state")?;
+    let sw = Switching::start(sys, t0, y0, locate)?;
     sys.rhs(t0, y0, f0)?;
     stats.n_rhs += 1;
     check_finite(sys, t0, f0, "derivative")?;
@@ -206,19 +228,20 @@ pub(crate) fn begin_integration<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> R
         output(t0, y0, f0)?;
         next_out += 1;
     }
-    Ok(next_out)
+    Ok((next_out, sw))
 }
 
 /// Start of an adaptive step from `t` with the proposed step `h`: enforces the work budget,
-/// shortens `h` to land on `t_end` (returns whether this is the last step) and fails on step
-/// underflow, naming the component with the largest error of the last attempt.
+/// shortens `h` to land on `t_end` (returns whether this is the last step; with `exact` a
+/// step within 1 % of `t_end` is not stretched to it: a step cut to reach a switch) and fails
+/// on step underflow, naming the component with the largest error of the last attempt.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn begin_step<S: OdeSystem>(sys: &S, t: f64, t_end: f64, h: &mut f64, opts: &Options, stats: &mut Stats, err: &[f64], y: &[f64], y1: &[f64]) -> Result<bool, SolveError> {
+pub(crate) fn begin_step<S: OdeSystem>(sys: &S, t: f64, t_end: f64, h: &mut f64, exact: bool, opts: &Options, stats: &mut Stats, err: &[f64], y: &[f64], y1: &[f64]) -> Result<bool, SolveError> {
     if stats.n_steps >= opts.max_steps {
         return Err(SolveError { message: format!("work budget of {} steps exhausted", opts.max_steps), time: t, quantity: "steps".into() });
     }
     let mut last = false;
-    if t + 1.01 * *h >= t_end {
+    if t + if exact { 1.0 } else { 1.01 } * *h >= t_end {
         *h = t_end - t;
         last = true;
     }

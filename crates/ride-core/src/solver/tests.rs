@@ -270,3 +270,145 @@ mod ark {
         assert!(r.unwrap_err().message.contains("auto"));
     }
 }
+
+/// A ball on a one-sided spring (no damping): free flight above x = 0, a contact spring of
+/// stiffness w^2 per unit mass below; with its closed-form motion, for the switch location.
+mod bounce {
+    use super::*;
+    use std::cell::Cell;
+
+    pub struct Bounce {
+        pub w: f64,
+        pub g: f64,
+        pub locate: bool,
+        pub held: Cell<Option<u32>>,
+    }
+
+    impl OdeSystem for Bounce {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), SolveError> {
+            let contact = match self.held.get() {
+                Some(r) => r & 1 != 0,
+                None => y[0] < 0.0,
+            };
+            dy[0] = y[1];
+            dy[1] = -self.g - if contact { self.w * self.w * y[0] } else { 0.0 };
+            Ok(())
+        }
+        fn n_switches(&self) -> usize {
+            if self.locate { 1 } else { 0 }
+        }
+        fn switches(&self, _t: f64, y: &[f64], g: &mut [f64]) -> Result<(), SolveError> {
+            g[0] = -y[0];
+            Ok(())
+        }
+        fn hold(&self, regime: u32) {
+            self.held.set(Some(regime));
+        }
+    }
+
+    /// Height at time t after a release at rest from x0 > 0: flights of g t^2 / 2 and contacts
+    /// x(tau) = -(g/w^2)(1 - cos w tau) - (v/w) sin w tau, which end after
+    /// tau_c = (2/w)(pi - atan(v w / g)) (energy is conserved, every landing at speed v).
+    pub fn exact(x0: f64, w: f64, g: f64, t: f64) -> f64 {
+        let tl = (2.0 * x0 / g).sqrt();
+        let v = g * tl;
+        if t <= tl {
+            return x0 - 0.5 * g * t * t;
+        }
+        let tc = 2.0 / w * (std::f64::consts::PI - (v * w / g).atan());
+        let period = tc + 2.0 * tl;
+        let s = (t - tl) % period;
+        if s <= tc {
+            -(g / (w * w)) * (1.0 - (w * s).cos()) - v / w * (w * s).sin()
+        } else {
+            let u = s - tc;
+            v * u - 0.5 * g * u * u
+        }
+    }
+
+    pub fn run(method: Method, rtol: f64, locate: bool) -> (f64, Stats) {
+        let (x0, w, g) = (0.05, 50.0, 9.81);
+        let sys = Bounce { w, g, locate, held: Cell::new(None) };
+        let t_out: Vec<f64> = (0..=1000).map(|k| k as f64 * 1e-3).collect();
+        let mut e: f64 = 0.0;
+        let o = Options { method, rtol, atol: vec![rtol * 1e-3; 2], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 1_000_000 };
+        let s = integrate(&sys, 0.0, &[x0, 0.0], 1.0, &t_out, &o, |t, y, _| {
+            e = e.max((y[0] - exact(x0, w, g, t)).abs() / x0);
+            Ok(())
+        })
+        .unwrap();
+        (e, s)
+    }
+}
+
+#[test]
+fn located_switches_follow_the_closed_form_and_beat_stepping_across() {
+    // 1 s: four landings and four lift-offs (contacts of 71 ms between flights of 0.2 s)
+    for method in [Method::Dopri5, Method::Ark4] {
+        let (e_loc, s_loc) = bounce::run(method, 1e-8, true);
+        let (e_across, s_across) = bounce::run(method, 1e-8, false);
+        assert_eq!(s_loc.n_switches, 8, "{method:?}: {s_loc:?}");
+        assert_eq!(s_across.n_switches, 0);
+        // the error follows the tolerance with the switches located (observed 3e-8, 7e-8) ...
+        assert!(e_loc < 20.0 * 1e-8, "{method:?}: error {e_loc} with location");
+        // ... and is far larger where the steps cross them (observed 1.7e-6, 1.8e-6), which
+        // also takes more steps (365 and 354 against 269 and 265)
+        assert!(e_across > 10.0 * e_loc, "{method:?}: {e_across} across vs {e_loc} located");
+        assert!(s_loc.n_steps < s_across.n_steps, "{method:?}: {s_loc:?} vs {s_across:?}");
+        // and the error falls with the tolerance
+        let (e_tight, _) = bounce::run(method, 1e-10, true);
+        assert!(e_tight < 0.1 * e_loc, "{method:?}: {e_tight} at 1e-10 vs {e_loc}");
+    }
+}
+
+#[test]
+fn a_sliding_switch_does_not_stall_the_integration() {
+    // x' = -sgn(x): from x = 0.5 the state reaches the switch at t = 0.5 and then every regime
+    // drives it straight back across (a sliding mode); the switches at the start of a step are
+    // bounded per instant, so the run ends, staying within a step of the switch
+    struct Sliding {
+        held: std::cell::Cell<Option<u32>>,
+    }
+    impl OdeSystem for Sliding {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), SolveError> {
+            let positive = match self.held.get() {
+                Some(r) => r & 1 != 0,
+                None => y[0] > 0.0,
+            };
+            dy[0] = if positive { -1.0 } else { 1.0 };
+            Ok(())
+        }
+        fn n_switches(&self) -> usize {
+            1
+        }
+        fn switches(&self, _t: f64, y: &[f64], g: &mut [f64]) -> Result<(), SolveError> {
+            g[0] = y[0];
+            Ok(())
+        }
+        fn hold(&self, regime: u32) {
+            self.held.set(Some(regime));
+        }
+    }
+    for method in [Method::Dopri5, Method::Ark4] {
+        let sys = Sliding { held: std::cell::Cell::new(None) };
+        let o = Options { method, rtol: 1e-6, atol: vec![1e-9], h0: 0.0, h_max: 0.01, h_min: 1e-14, max_steps: 100_000 };
+        let t_out: Vec<f64> = (0..=100).map(|k| k as f64 * 0.01).collect();
+        let mut x_end = f64::NAN;
+        let s = integrate(&sys, 0.0, &[0.5], 1.0, &t_out, &o, |t, y, _| {
+            if t < 0.5 {
+                assert!((y[0] - (0.5 - t)).abs() < 1e-9, "{method:?}: x({t}) = {}", y[0]);
+            }
+            x_end = y[0];
+            Ok(())
+        })
+        .unwrap();
+        assert!(x_end.abs() <= 0.01 + 1e-12, "{method:?}: x(1) = {x_end}");
+        assert!(s.n_steps < 20_000, "{method:?}: {s:?}");
+    }
+}
