@@ -243,6 +243,51 @@ def test_rhs_bump_stops():
         _compare_rhs(core, ref, t, y, 0.01, road, _ramp_road(t, 0.01, 0.0, 0.0))
 
 
+@pytest.mark.parametrize("case", ["I", "IV"])
+def test_switching_functions_are_the_elements_of_the_reference(case):
+    """The switching functions the integrators locate (docs/model.md section 8) against the
+    reference's element kinematics: tyre spring force F_0 + k delta and spring-damper force
+    F_0 + k delta + c deltadot, strut compression beyond either travel, the strut rate and
+    the stop laws k_bs (s -+ s) + c_bs sdot; states in contact, lifted off, on the stops."""
+    core, ref, sw = _pair(case, lugre=HAS_LUGRE)
+    rng = np.random.default_rng(23)
+    y0 = core.initial_state()
+    eq = core.equilibrium()
+    dt, t = 0.01, 0.2
+    seen = set()
+    for i in range(30):
+        y = _random_state(y0, sw, rng)
+        if sw["front_suspension"] and i % 3 == 0:
+            y[3] = (0.05 + 0.01 * rng.uniform()) * (1 if i % 2 else -1)
+        zf, zr = rng.uniform(-0.01, 0.01, 2)
+        if i % 5 == 1:
+            zf = -eq["front_tyre_load"] / 357177.0 - 0.03
+        rf, rr = rng.uniform(-0.3, 0.3, 2)
+        front, rear = _ramp_road(t, dt, zf, rf), _ramp_road(t, dt, zr, rr)
+        g = np.asarray(core.switching(t, y, dt, front, rear))
+        X = ref._pose(y[:8])
+        V = ref._velocities(X, y[8:16])[0]
+        el = ref._element_kinematics(X, V)
+        want = np.full(9, -1.0)
+        for k, key, kt, ct, (zr_, zrd_) in ((0, "front_tyre", ref.k_f, ref.c_f, road_spline(t, dt, front)),
+                                            (1, "rear_tyre", ref.k_r, ref.c_r, road_spline(t, dt, rear))):
+            dz, dzd, _ = el[key]
+            want[k] = ref.F0[key] + kt * (zr_ - dz)
+            want[5 + k] = want[k] + ct * (zrd_ - dzd)
+        if sw["front_suspension"]:
+            s, sd, _ = el["strut"]
+            want[2], want[3] = s - ref.s_c, -ref.s_e - s
+            want[4] = sd if HAS_LUGRE else -1.0
+            want[7] = ref.k_bs * (s - ref.s_c) + ref.c_bs * sd
+            want[8] = -(ref.k_bs * (s + ref.s_e) + ref.c_bs * sd)
+        scale = np.array([eq["front_tyre_load"], eq["rear_tyre_load"], 0.05, 0.05, 0.3,
+                          eq["front_tyre_load"], eq["rear_tyre_load"], 1e5, 1e5])
+        assert np.all(np.abs(g - want) <= 1e-9 * scale), (i, g, want)
+        seen |= {k for k in range(9) if want[k] > 0} | {-1 - k for k in range(9) if want[k] < 0}
+    # the states cover the front tyre lifted off and, with the strut, both stops
+    assert -1 in seen and 0 in seen and (case == "I" or {2, 3, 7, 8} <= seen), seen
+
+
 def test_rhs_spline_road():
     """Arbitrary road samples, including t before the start, the first and last intervals
     (natural end conditions) and beyond the end."""

@@ -135,16 +135,18 @@ pub fn direction(v: f64) -> f64 {
     if v >= 0.0 { 1.0 } else { -1.0 }
 }
 
-/// [`lugre_friction`] with |v| taken as `dir` v: the law of the direction `dir` (+1 or -1),
-/// continued smoothly past a reversal of v (an integrator that locates the reversals holds the
-/// direction over a step, docs/model.md section 8); with `dir` = [`direction`] of v it is
-/// [`lugre_friction`].
+/// [`lugre_friction`] with |v| taken as max(`dir` v, 0): the law of the direction `dir` (+1 or
+/// -1), continued past a reversal of v without its sliding term (an integrator that locates
+/// the reversals holds the direction over a step and evaluates the continuation only in a step
+/// it then repeats up to the reversal; continued as `dir` v instead, the sliding term would
+/// feed the bristle deflection back at sigma0 |v| / g(v), an unstable continuation); with `dir`
+/// = [`direction`] of v it is [`lugre_friction`] (docs/model.md section 8).
 #[inline]
 pub fn lugre_friction_dir(p: &StrutParams, v: f64, z: f64, dir: f64) -> (f64, f64) {
     if !p.friction {
         return (0.0, 0.0);
     }
-    let dz = v - p.sigma0 * (dir * v) * z / stribeck(p, v);
+    let dz = v - p.sigma0 * (dir * v).max(0.0) * z / stribeck(p, v);
     (p.sigma0 * z + p.sigma1 * dz + p.f_v * v, dz)
 }
 
@@ -309,13 +311,13 @@ pub fn valve9_slope(p: &StrutParams, q: f64, a1: f64, a2: f64) -> f64 {
 /// Implicit stage of the LuGre bristle: z solving z = c + g dz/dt(sdot, z), with the bristle
 /// rate dz/dt = v - sigma0 |v| z / g(v) linear in z (see [`lugre_friction`]):
 /// z = (c + g v) / (1 + g sigma0 |v| / g(v)) [m], for a stage coefficient g = gamma h [s], with
-/// |v| taken as `dir` v ([`lugre_friction_dir`]).
+/// |v| taken as max(`dir` v, 0) ([`lugre_friction_dir`]).
 #[inline]
 pub fn lugre_implicit(p: &StrutParams, sdot: f64, c: f64, g: f64, dir: f64) -> f64 {
     if !p.friction {
         return c;
     }
-    (c + g * sdot) / (1.0 + g * p.sigma0 * (dir * sdot) / stribeck(p, sdot))
+    (c + g * sdot) / (1.0 + g * p.sigma0 * (dir * sdot).max(0.0) / stribeck(p, sdot))
 }
 
 /// Implicit stage of the accumulator gas volumes: (V_A, V_B) [m^3] solving

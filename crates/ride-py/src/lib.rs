@@ -167,6 +167,24 @@ impl CoreModel {
         Ok(dy.into_pyarray(py))
     }
 
+    /// The switching functions at (t, y) (`Model::switching`; NSW values, regime bit i set
+    /// where the i-th is positive).
+    fn switching<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        y: PyReadonlyArray1<f64>,
+        dt: f64,
+        front: PyReadonlyArray1<f64>,
+        rear: PyReadonlyArray1<f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let y = state(&y)?;
+        let r = road(dt, front, rear)?;
+        let mut g = vec![0.0; ride_core::model::NSW];
+        self.model.switching(t, &y, &r, &mut g).map_err(|e| PyRuntimeError::new_err((e.message, t, e.quantity)))?;
+        Ok(g.into_pyarray(py))
+    }
+
     /// Output channels at (t, y).
     fn outputs<'py>(
         &self,
