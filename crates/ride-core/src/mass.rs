@@ -54,6 +54,57 @@ impl TreeMass {
         }
     }
 
+    /// [`TreeMass::add`] for the x-velocity row of a body: its base part is (1, 0, c) (every
+    /// body moves horizontally with the chassis, docs/model.md section 5), so it adds to the
+    /// x_b and phi_b entries only.
+    #[inline(always)]
+    pub fn add_x(&mut self, w: f64, u: &TRow) {
+        debug_assert!(u.base[1] == 0.0, "x row with a z_b entry: {u:?}");
+        let (b0, c) = (u.base[0], u.base[2]);
+        self.k[0][0] += w * b0 * b0;
+        self.k[2][0] += w * b0 * c;
+        self.k[2][2] += w * c * c;
+        if u.leaf != NO_LEAF {
+            let l = u.leaf - NB;
+            let wv = w * u.v;
+            self.d[l] += wv * u.v;
+            self.b[l][0] += wv * b0;
+            self.b[l][2] += wv * c;
+        }
+    }
+
+    /// [`TreeMass::add`] for the z-velocity row of a body: base part (0, 1, c) on the chassis
+    /// and the hitch, (0, 0, 0) for a body with its own height coordinate.
+    #[inline(always)]
+    pub fn add_z(&mut self, w: f64, u: &TRow) {
+        debug_assert!(u.base[0] == 0.0, "z row with an x_b entry: {u:?}");
+        let (b1, c) = (u.base[1], u.base[2]);
+        self.k[1][1] += w * b1 * b1;
+        self.k[2][1] += w * b1 * c;
+        self.k[2][2] += w * c * c;
+        if u.leaf != NO_LEAF {
+            let l = u.leaf - NB;
+            let wv = w * u.v;
+            self.d[l] += wv * u.v;
+            self.b[l][1] += wv * b1;
+            self.b[l][2] += wv * c;
+        }
+    }
+
+    /// [`TreeMass::add`] for the angular-velocity row of a body: base part (0, 0, c).
+    #[inline(always)]
+    pub fn add_angle(&mut self, w: f64, u: &TRow) {
+        debug_assert!(u.base[0] == 0.0 && u.base[1] == 0.0, "angle row with a translation entry: {u:?}");
+        let c = u.base[2];
+        self.k[2][2] += w * c * c;
+        if u.leaf != NO_LEAF {
+            let l = u.leaf - NB;
+            let wv = w * u.v;
+            self.d[l] += wv * u.v;
+            self.b[l][2] += wv * c;
+        }
+    }
+
     /// Make coordinate i (a leaf) inert: unit diagonal, no coupling.
     pub fn fix(&mut self, i: usize) {
         debug_assert!(i >= NB, "base coordinates are always active");

@@ -590,13 +590,14 @@ impl Model {
         m.k[2][2] = c.i_b;
         let mut r = [0.0; NQ];
         r[QZ] = -c.m_b * c.g;
+        // the rows of a body have the structure of docs/model.md section 5 (TreeMass::add_x)
         self.for_each_carried_body(k, |p, ang, mass, inertia| {
-            m.add(mass, &p.jx);
-            m.add(mass, &p.jz);
+            m.add_x(mass, &p.jx);
+            m.add_z(mass, &p.jz);
             p.jx.add_to(-mass * p.g[0], &mut r);
             p.jz.add_to(-mass * (p.g[1] + c.g), &mut r);
             if let Some((ja, ga)) = ang {
-                m.add(inertia, ja);
+                m.add_angle(inertia, ja);
                 ja.add_to(-inertia * ga, &mut r);
             }
         });
