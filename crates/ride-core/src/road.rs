@@ -5,16 +5,19 @@
 pub struct Track {
     pub dt: f64,
     pub z: Vec<f64>,
-    /// Second derivatives of the interpolating spline at the samples [m/s^2].
-    m: Vec<f64>,
+    /// Per interval k: the spline as c0 + c1 b + c2 b^2 + c3 b^3 in b = (t - t_k)/dt [m].
+    coef: Vec<[f64; 4]>,
     inv_dt: f64,
 }
 
 impl Track {
     /// Natural cubic spline through uniform samples `z` at spacing `dt`: elevation, rate and
     /// acceleration are continuous (C2), so a tyre damper driven by the road rate gives a
-    /// force with a continuous derivative. The second derivatives solve the tridiagonal system
-    /// m[k-1] + 4 m[k] + m[k+1] = 6 (z[k+1] - 2 z[k] + z[k-1]) / dt^2 with m = 0 at both ends.
+    /// force with a continuous derivative. The second derivatives m solve the tridiagonal
+    /// system m[k-1] + 4 m[k] + m[k+1] = 6 (z[k+1] - 2 z[k] + z[k-1]) / dt^2 with m = 0 at both
+    /// ends; on interval k the spline is
+    /// a z_k + b z_k+1 + ((a^3 - a) m_k + (b^3 - b) m_k+1) dt^2 / 6 with b = (t - t_k)/dt,
+    /// a = 1 - b, kept as its power-series coefficients in b.
     pub fn new(dt: f64, z: Vec<f64>) -> Self {
         let n = z.len();
         let mut m = vec![0.0; n];
@@ -35,7 +38,15 @@ impl Track {
                 m[i + 1] = d[i] - c[i] * m[i + 2];
             }
         }
-        Track { dt, z, m, inv_dt: 1.0 / dt }
+        let h2 = dt * dt / 6.0;
+        // (a^3 - a) = -2b + 3b^2 - b^3 and (b^3 - b) in powers of b
+        let coef = (0..n.saturating_sub(1))
+            .map(|k| {
+                let (z0, z1, m0, m1) = (z[k], z[k + 1], m[k] * h2, m[k + 1] * h2);
+                [z0, z1 - z0 - 2.0 * m0 - m1, 3.0 * m0, m1 - m0]
+            })
+            .collect();
+        Track { dt, z, coef, inv_dt: 1.0 / dt }
     }
 
     /// Elevation [m] and its rate [m/s] at time t [s]; constant outside the samples.
@@ -53,13 +64,9 @@ impl Track {
         if k >= n - 1 {
             return (self.z[n - 1], 0.0);
         }
-        let h = self.dt;
-        let b = s - k as f64; // (t - t_k)/h
-        let a = 1.0 - b;
-        let (z0, z1, m0, m1) = (self.z[k], self.z[k + 1], self.m[k], self.m[k + 1]);
-        let z = a * z0 + b * z1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
-        let dz = (z1 - z0) / h + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
-        (z, dz)
+        let b = s - k as f64;
+        let [c0, c1, c2, c3] = self.coef[k];
+        (c0 + b * (c1 + b * (c2 + b * c3)), (c1 + b * (2.0 * c2 + b * 3.0 * c3)) * self.inv_dt)
     }
 }
 

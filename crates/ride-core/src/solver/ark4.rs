@@ -103,13 +103,13 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
         let last = begin_step(sys, t, t_end, &mut h, sw.cut_pending(), opts, &mut stats, &err, &y, &y1)?;
         let mut stage_failed = None;
         for s in 1..STAGES {
-            for i in 0..n {
-                let a = if implicit[i] { &AI[s] } else { &AE[s] };
-                let mut acc = 0.0;
-                for (j, kj) in k.iter().enumerate().take(s) {
-                    acc += a[j] * kj[i];
+            // Y_s = y + h sum_j a_sj F_j, with aI on the implicit components and aE on the others
+            yt.copy_from_slice(&y);
+            for (j, kj) in k.iter().enumerate().take(s) {
+                let (ae, ai) = (h * AE[s][j], h * AI[s][j]);
+                for ((v, kv), imp) in yt.iter_mut().zip(kj.iter()).zip(implicit.iter()) {
+                    *v += if *imp { ai } else { ae } * kv;
                 }
-                yt[i] = y[i] + h * acc;
             }
             // the previous stage's derivative is the predictor the system may start from
             let (prev, cur) = k.split_at_mut(s);
@@ -136,17 +136,22 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
             }
             1e10
         } else {
+            // explicit components of y_{n+1} (the implicit ones are the last stage's) and the
+            // error estimate h sum (b_j - d_j) F_j
             for i in 0..n {
-                let mut acc = 0.0;
-                let mut ea = 0.0;
-                for j in 0..STAGES {
-                    acc += B[j] * k[j][i];
-                    ea += (B[j] - D[j]) * k[j][i];
-                }
                 if !implicit[i] {
-                    y1[i] = y[i] + h * acc;
+                    y1[i] = y[i];
                 }
-                err[i] = h * ea;
+                err[i] = 0.0;
+            }
+            for (j, kj) in k.iter().enumerate() {
+                let (b, e) = (h * B[j], h * (B[j] - D[j]));
+                for (((v, ev), kv), imp) in y1.iter_mut().zip(err.iter_mut()).zip(kj.iter()).zip(implicit.iter()) {
+                    if !*imp {
+                        *v += b * kv;
+                    }
+                    *ev += e * kv;
+                }
             }
             let e = err_norm(&err, &y, &y1, opts);
             if e.is_finite() { e } else { 1e10 }
@@ -162,8 +167,11 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                     for j in 0..STAGES {
                         w[j] = h * th * (BI[j][0] + th * (BI[j][1] + th * BI[j][2]));
                     }
-                    for i in 0..n {
-                        out[i] = yr[i] + (0..STAGES).map(|j| w[j] * kr[j][i]).sum::<f64>();
+                    out.copy_from_slice(yr);
+                    for (j, kj) in kr.iter().enumerate() {
+                        for (v, kv) in out.iter_mut().zip(kj.iter()) {
+                            *v += w[j] * kv;
+                        }
                     }
                 })?
             } else {
@@ -201,15 +209,13 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                     w[j] = h * th * (BI[j][0] + th * (BI[j][1] + th * BI[j][2]));
                     wp[j] = BI[j][0] + th * (2.0 * BI[j][1] + th * 3.0 * BI[j][2]);
                 }
-                for i in 0..n {
-                    let mut acc = y[i];
-                    let mut accp = 0.0;
-                    for j in 0..STAGES {
-                        acc += w[j] * k[j][i];
-                        accp += wp[j] * k[j][i];
+                yi.copy_from_slice(&y);
+                ypi.fill(0.0);
+                for (j, kj) in k.iter().enumerate() {
+                    for ((v, vp), kv) in yi.iter_mut().zip(ypi.iter_mut()).zip(kj.iter()) {
+                        *v += w[j] * kv;
+                        *vp += wp[j] * kv;
                     }
-                    yi[i] = acc;
-                    ypi[i] = accp;
                 }
                 output(to, &yi, &ypi)?;
                 next_out += 1;
