@@ -7,7 +7,7 @@
 //! velocity, lever arm) and its force joins the body's [`Wrench`]; generalised forces follow as
 //! J^T f + j_a m (virtual work), which keeps every force element energy-consistent.
 
-use crate::vec2::{add, dot, perp, rot_cs, scale, V2};
+use crate::vec2::{add, dot, perp, rot_cs, scale, sin_cos_small, V2};
 
 /// Number of generalised coordinates: x_b, z_b, phi_b, z_e, z_c, phi_c, z_d, psi_1.
 pub const NQ: usize = 8;
@@ -252,7 +252,7 @@ impl Frame {
 pub fn chassis_frame(q: &[f64], qd: &[f64], r0: V2) -> Frame {
     Frame {
         o: Point { r: [r0[0] + q[QX], r0[1] + q[QZ]], v: [qd[QX], qd[QZ]], jx: TRow::unit(QX, 1.0), jz: TRow::unit(QZ, 1.0), g: [0.0, 0.0] },
-        cs: { let (s, c) = (-q[QPHI]).sin_cos(); (c, s) },
+        cs: { let (s, c) = sin_cos_small(-q[QPHI]); (c, s) },
         w: -qd[QPHI],
         ja: TRow::unit(QPHI, -1.0),
         ga: 0.0,
@@ -271,7 +271,7 @@ pub fn guided_point(guide: &Guide, k: usize, z0: f64, q: &[f64], qd: &[f64]) -> 
 #[inline(always)]
 pub fn guided_frame(guide: &Guide, kz: usize, kphi: usize, z0: f64, a0: f64, q: &[f64], qd: &[f64]) -> Frame {
     let o = guided_point(guide, kz, z0, q, qd);
-    let (s, c) = (a0 - q[kphi]).sin_cos();
+    let (s, c) = sin_cos_small(a0 - q[kphi]);
     Frame { o, cs: (c, s), w: -qd[kphi], ja: TRow::unit(kphi, -1.0), ga: 0.0 }
 }
 
