@@ -8,7 +8,7 @@
 //! BD, so the implement attitude) and theta_2 (upper link) with their first and second
 //! derivatives with respect to psi_1 (docs/model.md, section "Hitch").
 
-use crate::vec2::{add, angle, norm, perp, rot_cs, scale, sub, unit, V2};
+use crate::vec2::{add, angle, norm, perp, rot_cs, scale, sin_cos_small, sub, unit, V2};
 
 /// Geometry of the hitch in the chassis frame.
 #[derive(Clone, Copy, Debug)]
@@ -31,6 +31,9 @@ pub struct HitchGeometry {
     pub l_bd: f64,
     pub beta_cs: (f64, f64),
     pub theta1_0_cs: (f64, f64),
+    /// 1 / l_bd and 1 / l_cd [1/m] (derived).
+    pub inv_l_bd: f64,
+    pub inv_l_cd: f64,
 }
 
 /// Relative pose of a body in the chassis frame as a function of psi_1.
@@ -68,6 +71,7 @@ impl HitchGeometry {
         HitchGeometry {
             a, c, l_ab, l_ae, l_am: 0.5 * l_ab, l_cd, l_cm: 0.5 * l_cd, b_imp, d_imp, theta1_0,
             branch: 1.0, l_bd, beta_cs: (beta.cos(), beta.sin()), theta1_0_cs: (theta1_0.cos(), theta1_0.sin()),
+            inv_l_bd: 1.0 / l_bd, inv_l_cd: 1.0 / l_cd,
         }
     }
 
@@ -103,13 +107,16 @@ impl HitchGeometry {
     /// Full pose and derivatives at psi_1.
     #[inline(always)]
     pub fn pose(&self, psi: f64) -> Option<HitchPose> {
-        let (s1, c1) = (self.theta1_0 + psi).sin_cos();
+        // theta_1 = theta_1,0 + psi by the angle sum, psi small (sin_cos_small)
+        let (sp, cp) = sin_cos_small(psi);
+        let (c0, s0) = self.theta1_0_cs;
+        let (c1, s1) = (c0 * cp - s0 * sp, s0 * cp + c0 * sp);
         let u1 = [c1, s1];
         let d = self.close_from(u1, self.branch)?;
         let b = add(self.a, scale(u1, self.l_ab));
         let (l_bd, l_cd, l_ab) = (self.l_bd, self.l_cd, self.l_ab);
-        let u3 = scale(sub(d, b), 1.0 / l_bd);
-        let u2 = scale(sub(d, self.c), 1.0 / l_cd);
+        let u3 = scale(sub(d, b), self.inv_l_bd);
+        let u2 = scale(sub(d, self.c), self.inv_l_cd);
         // velocity: l_bd u'(t3) g3 - l_cd u'(t2) g2 = -l_ab u'(t1), u' = perp(u)
         let p3 = perp(u3);
         let p2 = perp(u2);
@@ -123,15 +130,14 @@ impl HitchGeometry {
         if det.abs() < 1e-9 * l_bd * l_cd {
             return None;
         }
-        let solve = |r: V2| -> (f64, f64) { ((r[0] * m11 - m01 * r[1]) / det, (m00 * r[1] - m10 * r[0]) / det) };
+        let inv_det = 1.0 / det;
+        let solve = |r: V2| -> (f64, f64) { ((r[0] * m11 - m01 * r[1]) * inv_det, (m00 * r[1] - m10 * r[0]) * inv_det) };
         let du1 = perp(u1);
         let (g3, g2) = solve(scale(du1, -l_ab));
         // second derivative: same matrix, right side from the quadratic terms
         let quad = add(add(scale(u1, -l_ab), scale(u3, -l_bd * g3 * g3)), scale(u2, l_cd * g2 * g2));
         let (h3, h2) = solve(scale(quad, -1.0));
-        // relative rotation psi of the lower links from u1 and the static direction
-        let (c0, s0) = self.theta1_0_cs;
-        let (cp, sp) = (c1 * c0 + s1 * s0, s1 * c0 - c1 * s0);
+        // the relative rotation of the lower links is psi: (cp, sp)
         let link = |l: f64| RelPose {
             p: add(self.a, scale(u1, l)),
             dp: scale(du1, l),
