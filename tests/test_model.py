@@ -214,34 +214,6 @@ def test_core_exposes_its_names():
     assert len(set(_core.CHANNELS)) == len(_core.CHANNELS)
 
 
-@pytest.mark.parametrize("valve9", ["closed", "open"])
-def test_a_run_returns_the_model_state_not_the_integration_variables(valve9):
-    """The adaptive methods integrate the axle rate shifted by the tyre damper's road term,
-    zdot_e - (c_tf / m_e) z_rf (docs/model.md section 8). A run returns the model's state and
-    channels: those of a fine fixed-step RK4 run, which integrates the model's own state, to
-    well within the shift (about 14 1/s times the road elevation)."""
-    road = tr.road.iso8608("C", length=6.0, seed=4)
-    a = tr.simulate(None, road, 2.0, case="IV", valve9=valve9, duration=2.0)
-    b = tr.simulate(None, road, 2.0, case="IV", valve9=valve9, duration=2.0,
-                    solver=tr.SolverOptions(method="rk4", h=1e-4))
-    assert a.meta["solver"]["method"] in ("dopri5", "ark4")
-    from tractor_ride.model import _road_inputs
-
-    p = a.meta["params"]
-    wheels = _road_inputs(road, 2.0, p, 2.0)
-    shift = p["tyre_front.damping"] / p["axle.mass"] * np.max(np.abs(wheels.front))
-    tol = {}
-    for name in ("axle_vel_z", "chassis_vel_z", "axle_z"):
-        x, y = a.states[name], b.states[name]
-        tol[name] = 0.01 * np.sqrt(np.mean(y ** 2))
-        assert np.max(np.abs(x - y)) < tol[name], name
-    # the check could see the shift if it were left in the returned axle rate
-    assert shift > 5 * tol["axle_vel_z"], (shift, tol)
-    for name in ("strut_velocity", "front_tyre_dynamic_load", "seat_acc_z", "chassis_acc_z"):
-        x, y = a[name], b[name]
-        assert np.max(np.abs(x - y)) < 0.01 * np.sqrt(np.mean(y ** 2)), name
-
-
 def test_valve9_open_caps_the_explicit_step_at_the_transfer_stability_limit():
     from tractor_ride.model import transfer_rate
 

@@ -4,29 +4,20 @@ use std::cell::Cell;
 
 use rayon::prelude::*;
 
-use crate::kinematics::{NQ, QZE};
-use crate::model::{Model, ModelError, CHANNELS, NSW, NY, REGIME_FRONT_PUSHING, REGIME_FRONT_TYRE, STATE_NAMES, Y_VA, Y_VB, Y_Z};
+use crate::kinematics::NQ;
+use crate::model::{Model, ModelError, CHANNELS, NSW, NY, STATE_NAMES, Y_VA, Y_VB, Y_Z};
 use crate::road::RoadInput;
 use crate::solver::{integrate, Method, OdeSystem, Options, SolveError, Stats};
 
 /// The model driven by a road, as an ODE system. It logs the regime of the non-smooth elements
 /// ([`crate::model::Forces::regime`]) of every evaluation, so that a run can tell the steps
 /// over which the forces may have jumped ([`Driven::take_switched`]).
-///
-/// Its state is the model's except for the axle rate: while the front tyre is held in contact
-/// the integrator carries w = zdot_e - (c_tf / m_e) z_rf(t) instead of zdot_e (docs/model.md
-/// section 8). The road rate enters the axle equation only through the tyre damper,
-/// m_e zddot_e = ... + c_tf zdot_rf (the axle couples to no other coordinate in the mass
-/// matrix), so w' = zddot_e - (c_tf / m_e) zdot_rf has the road only through its elevation:
-/// the rough road rate no longer drives the integrated state. [`Driven::to_model`] maps back.
 pub struct Driven<'a> {
     pub model: &'a Model,
     pub road: &'a RoadInput,
     log: Cell<RegimeLog>,
     /// The regime the integrator holds ([`OdeSystem::hold`]); None: the state's.
     held: Cell<Option<u32>>,
-    /// c_tf / m_e [1/s] with the front suspension (0 without: no axle coordinate).
-    gain: f64,
 }
 
 /// Evaluations so far, and the union and intersection of their regimes since the last
@@ -41,44 +32,7 @@ struct RegimeLog {
 
 impl<'a> Driven<'a> {
     pub fn new(model: &'a Model, road: &'a RoadInput) -> Self {
-        let c = &model.cfg;
-        let gain = if c.sw.front_suspension { c.c_tf / c.m_e } else { 0.0 };
-        Driven { model, road, log: Cell::new(RegimeLog { evals: 0, any: 0, all: u32::MAX, last: 0 }), held: Cell::new(None), gain }
-    }
-
-    /// The shift (c_tf / m_e) (z_rf, zdot_rf) of the axle rate and its rate in the regime
-    /// `regime`: nonzero while the front tyre is in contact and pushing (then its damper acts).
-    #[inline(always)]
-    fn shift_in(&self, t: f64, regime: Option<u32>) -> (f64, f64) {
-        let both = REGIME_FRONT_TYRE | REGIME_FRONT_PUSHING;
-        match regime {
-            Some(r) if r & both == both && self.gain != 0.0 => {
-                let (z, dz) = self.road.front.eval(t);
-                (self.gain * z, self.gain * dz)
-            }
-            _ => (0.0, 0.0),
-        }
-    }
-
-    /// The model's state from the integrator's `yt` at time t (in the held regime).
-    #[inline(always)]
-    pub fn to_model(&self, t: f64, yt: &[f64]) -> [f64; NY] {
-        let mut y = [0.0; NY];
-        y.copy_from_slice(&yt[..NY]);
-        y[NQ + QZE] += self.shift_in(t, self.held.get()).0;
-        y
-    }
-
-    /// The model's state and its rate from the integrator's (yt, ytp) at time t.
-    pub fn to_model_rate(&self, t: f64, yt: &[f64], ytp: &[f64]) -> ([f64; NY], [f64; NY]) {
-        let (s, ds) = self.shift_in(t, self.held.get());
-        let mut y = [0.0; NY];
-        let mut yp = [0.0; NY];
-        y.copy_from_slice(&yt[..NY]);
-        yp.copy_from_slice(&ytp[..NY]);
-        y[NQ + QZE] += s;
-        yp[NQ + QZE] += ds;
-        (y, yp)
+        Driven { model, road, log: Cell::new(RegimeLog { evals: 0, any: 0, all: u32::MAX, last: 0 }), held: Cell::new(None) }
     }
 
     /// The regime held by the integrator, if any.
@@ -123,19 +77,13 @@ impl<'a> OdeSystem for Driven<'a> {
         NY
     }
     #[inline]
-    fn rhs(&self, t: f64, yt: &[f64], dy: &mut [f64]) -> Result<(), SolveError> {
-        let held = self.held.get();
-        let (s, ds) = self.shift_in(t, held);
-        let mut y = [0.0; NY];
-        y.copy_from_slice(&yt[..NY]);
-        y[NQ + QZE] += s;
-        let regime = self.model.rhs_in(t, &y, self.road, dy, held).map_err(|e| to_solve(t, e))?;
-        dy[NQ + QZE] -= ds;
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), SolveError> {
+        let regime = self.model.rhs_in(t, y, self.road, dy, self.held.get()).map_err(|e| to_solve(t, e))?;
         self.record(regime);
         Ok(())
     }
-    fn check(&self, t: f64, yt: &[f64]) -> Result<(), SolveError> {
-        self.model.check_state(&self.to_model(t, yt)).map_err(|e| to_solve(t, e))
+    fn check(&self, t: f64, y: &[f64]) -> Result<(), SolveError> {
+        self.model.check_state(y).map_err(|e| to_solve(t, e))
     }
     fn state_name(&self, i: usize) -> String {
         STATE_NAMES.get(i).map(|s| s.to_string()).unwrap_or_else(|| format!("y[{i}]"))
@@ -144,28 +92,19 @@ impl<'a> OdeSystem for Driven<'a> {
         self.model.implicit_states()
     }
     #[inline]
-    fn implicit_stage(&self, t: f64, g: f64, yt: &mut [f64], dy: &mut [f64]) -> Result<(), SolveError> {
-        let held = self.held.get();
-        let (s, ds) = self.shift_in(t, held);
-        yt[NQ + QZE] += s;
-        let r = self.model.implicit_stage(t, g, yt, self.road, dy, held).map_err(|e| to_solve(t, e));
-        yt[NQ + QZE] -= s; // the implicit stage changes only the gas volumes and the bristle
-        let regime = r?;
-        dy[NQ + QZE] -= ds;
+    fn implicit_stage(&self, t: f64, g: f64, y: &mut [f64], dy: &mut [f64]) -> Result<(), SolveError> {
+        let regime = self.model.implicit_stage(t, g, y, self.road, dy, self.held.get()).map_err(|e| to_solve(t, e))?;
         self.record(regime);
         Ok(())
     }
     fn n_switches(&self) -> usize {
         NSW
     }
-    fn switches(&self, t: f64, yt: &[f64], g: &mut [f64]) -> Result<(), SolveError> {
-        self.model.switching(t, &self.to_model(t, yt), self.road, g).map_err(|e| to_solve(t, e))
+    fn switches(&self, t: f64, y: &[f64], g: &mut [f64]) -> Result<(), SolveError> {
+        self.model.switching(t, y, self.road, g).map_err(|e| to_solve(t, e))
     }
-    fn hold(&self, t: f64, yt: &mut [f64], regime: u32) {
-        // the axle rate of the old regime's variables, then of the new one's
-        let y = self.to_model(t, yt);
+    fn hold(&self, regime: u32) {
         self.held.set(Some(regime));
-        yt[NQ + QZE] = y[NQ + QZE] - self.shift_in(t, Some(regime)).0;
     }
 }
 
@@ -303,9 +242,7 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
     // falls in: then the equations of motion are evaluated at the output. The outputs of one
     // step come one after the other with no evaluation between them.
     let (mut seen, mut switched) = (u64::MAX, true);
-    let stats = integrate(&sys, 0.0, y0, t_out[n - 1], &t_out, &opts, |t, yt, ytp| {
-        let (y, yp) = sys.to_model_rate(t, yt, ytp);
-        let (y, yp) = (&y[..], &yp[..]);
+    let stats = integrate(&sys, 0.0, y0, t_out[n - 1], &t_out, &opts, |t, y, yp| {
         if sys.evals() != seen {
             seen = sys.evals();
             switched = sys.take_switched();

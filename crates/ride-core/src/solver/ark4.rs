@@ -95,7 +95,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
     let mut err = vec![0.0; n];
     let mut yi = vec![0.0; n];
     let mut ypi = vec![0.0; n];
-    let (mut next_out, mut sw) = begin_integration(sys, t0, &mut y, &mut k[0], t_out, &mut stats, &mut output, true)?;
+    let (mut next_out, mut sw) = begin_integration(sys, t0, &y, &mut k[0], t_out, &mut stats, &mut output, true)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k[0], opts, 4, &mut stats)? };
     // the controller's exponents for an error estimate of order 4 (embedded order 3)
     let mut control = PiController::new(4.0);
@@ -189,7 +189,6 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
             }
             Some(Verdict::SwitchedAtStart) => {
                 stats.n_rejected += 1;
-                sw.hold_at_start(sys, t, &mut y);
                 sys.rhs(t, &y, &mut k[0])?;
                 stats.n_rhs += 1;
                 continue;
@@ -221,7 +220,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                 next_out += 1;
             }
             // f at the end, in the regime of the next step: the first stage of the next step
-            let (_, resume) = sw.advance(sys, t_new, &mut y1, &mut stats);
+            let (_, resume) = sw.advance(sys, &mut stats);
             sys.rhs(t_new, &y1, &mut f1)?;
             stats.n_rhs += 1;
             check_finite(sys, t_new, &f1, "derivative")?;

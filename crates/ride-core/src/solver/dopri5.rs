@@ -65,7 +65,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
     let mut rc = vec![0.0; 5 * n];
     let mut yi = vec![0.0; n];
     let mut ypi = vec![0.0; n];
-    let (mut next_out, mut sw) = begin_integration(sys, t0, &mut y, &mut k1, t_out, &mut stats, &mut output, true)?;
+    let (mut next_out, mut sw) = begin_integration(sys, t0, &y, &mut k1, t_out, &mut stats, &mut output, true)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k1, opts, 5, &mut stats)? };
     let mut control = PiController::new(5.0);
     while t < t_end {
@@ -116,7 +116,6 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
             match verdict {
                 Verdict::SwitchedAtStart => {
                     stats.n_rejected += 1;
-                    sw.hold_at_start(sys, t, &mut y);
                     sys.rhs(t, &y, &mut k1)?;
                     stats.n_rhs += 1;
                     continue;
@@ -150,7 +149,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                 output(to, &yi, &ypi)?;
                 next_out += 1;
             }
-            let (switched, resume) = sw.advance(sys, t_new, &mut y1, &mut stats);
+            let (switched, resume) = sw.advance(sys, &mut stats);
             if switched {
                 // restart in the new regime
                 sys.rhs(t_new, &y1, &mut k7)?;

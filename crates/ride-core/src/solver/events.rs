@@ -70,7 +70,7 @@ fn regime_of(g: &[f64]) -> u32 {
 impl Switching {
     /// Evaluate the switching functions at (t0, y0) and hold their regime. A system without
     /// switching functions, or `locate` false, gives an inert state (nothing held).
-    pub(crate) fn start<S: OdeSystem>(sys: &S, t0: f64, y0: &mut [f64], locate: bool) -> Result<Switching, SolveError> {
+    pub(crate) fn start<S: OdeSystem>(sys: &S, t0: f64, y0: &[f64], locate: bool) -> Result<Switching, SolveError> {
         let n = if locate { sys.n_switches() } else { 0 };
         assert!(n <= 32, "at most 32 switching functions");
         let mut s = Switching {
@@ -90,7 +90,7 @@ impl Switching {
             sys.switches(t0, y0, &mut s.g0)?;
             s.regime = regime_of(&s.g0);
             s.next = s.regime;
-            sys.hold(t0, y0, s.regime);
+            sys.hold(s.regime);
         }
         Ok(s)
     }
@@ -160,6 +160,7 @@ impl Switching {
             self.flips += 1;
             self.regime ^= at_first;
             self.next = self.regime;
+            sys.hold(self.regime);
             return Ok(Verdict::SwitchedAtStart);
         }
         let at_end = if forced != 0 { (1.0 - END_FRACTION) * h } else { h - tol };
@@ -174,18 +175,12 @@ impl Switching {
         Ok(Verdict::Cut(first * h))
     }
 
-    /// After [`Verdict::SwitchedAtStart`]: hold the switched regime from the step's start (t, y).
-    pub(crate) fn hold_at_start<S: OdeSystem>(&self, sys: &S, t: f64, y: &mut [f64]) {
-        sys.hold(t, y, self.regime);
-    }
-
-    /// After a kept step ending at (t1, y1): the regime it ends in becomes current (held from
-    /// (t1, y1), when it changed) and
+    /// After a kept step: the regime it ends in becomes current (held, when it changed) and
     /// the switching functions at its end those of the next step's start. Returns whether the
     /// regime changed (the method then restarts: f at the end in the new regime) and, after a
     /// step cut to reach a switch, the step that was cut (which the error test had accepted),
     /// to resume with instead of growing the step back from the cut one.
-    pub(crate) fn advance<S: OdeSystem>(&mut self, sys: &S, t1: f64, y1: &mut [f64], stats: &mut Stats) -> (bool, Option<f64>) {
+    pub(crate) fn advance<S: OdeSystem>(&mut self, sys: &S, stats: &mut Stats) -> (bool, Option<f64>) {
         if self.n == 0 {
             return (false, None);
         }
@@ -194,7 +189,7 @@ impl Switching {
         if changed {
             stats.n_switches += (self.next ^ self.regime).count_ones() as usize;
             self.regime = self.next;
-            sys.hold(t1, y1, self.regime);
+            sys.hold(self.regime);
         }
         (changed, self.resume.take())
     }

@@ -61,11 +61,8 @@ pub trait OdeSystem {
         Ok(())
     }
     /// Evaluate f in the regime `regime` (bit i set: g_i > 0) until told otherwise, whatever
-    /// the signs of g at the state evaluated (the smooth continuation of each regime), from
-    /// the state `y` at time `t`. A system whose integration variables depend on the regime (a
-    /// change of variables per regime) maps `y` to those of the new regime here; the solver
-    /// then re-evaluates f.
-    fn hold(&self, _t: f64, _y: &mut [f64], _regime: u32) {}
+    /// the signs of g at the state evaluated (the smooth continuation of each regime).
+    fn hold(&self, _regime: u32) {}
 }
 
 #[derive(Clone, Debug)]
@@ -214,7 +211,7 @@ impl PiController {
 pub(crate) fn begin_integration<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
-    y0: &mut [f64],
+    y0: &[f64],
     f0: &mut [f64],
     t_out: &[f64],
     stats: &mut Stats,

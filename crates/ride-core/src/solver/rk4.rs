@@ -29,7 +29,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
     let mut f1 = vec![0.0; n];
     let mut yi = vec![0.0; n];
     let mut ypi = vec![0.0; n];
-    let (mut next_out, _) = begin_integration(sys, t0, &mut y, &mut k1, t_out, &mut stats, &mut output, false)?;
+    let (mut next_out, _) = begin_integration(sys, t0, &y, &mut k1, t_out, &mut stats, &mut output, false)?;
     for step in 0..steps {
         let t = t0 + step as f64 * h;
         for i in 0..n { yt[i] = y[i] + 0.5 * h * k1[i]; }

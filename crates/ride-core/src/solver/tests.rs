@@ -304,7 +304,7 @@ mod bounce {
             g[0] = -y[0];
             Ok(())
         }
-        fn hold(&self, _t: f64, _y: &mut [f64], regime: u32) {
+        fn hold(&self, regime: u32) {
             self.held.set(Some(regime));
         }
     }
@@ -391,7 +391,7 @@ fn a_sliding_switch_does_not_stall_the_integration() {
             g[0] = y[0];
             Ok(())
         }
-        fn hold(&self, _t: f64, _y: &mut [f64], regime: u32) {
+        fn hold(&self, regime: u32) {
             self.held.set(Some(regime));
         }
     }
