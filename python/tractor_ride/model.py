@@ -86,8 +86,9 @@ class SolverOptions:
         section 8). The method a run used is in ``res.meta["solver"]["method"]``.
     rtol : float, optional
         Relative tolerance of the adaptive methods [-]; default the method's: 2e-5 for
-        ``"dopri5"``, 1e-6 for ``"ark4"`` (whose error estimate is of order 3), the two giving
-        about the same accuracy on the case-IV runs (docs/model.md, section 8).
+        ``"dopri5"``, 7e-7 for ``"ark4"`` (whose error estimate is of order 3), chosen so that
+        halving them moves no channel of the case-IV runs by more than about 0.7 % of its RMS
+        (docs/model.md, section 8).
     atol : float, optional
         Absolute tolerance [m, m/s, rad, rad/s; gas volumes relative to their precharge volume];
         default rtol / 50.

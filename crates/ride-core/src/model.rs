@@ -133,6 +133,18 @@ pub const REGIME_BUMP_PUSHING: u32 = 1 << 7;
 /// stop holds it back).
 pub const REGIME_REBOUND_PUSHING: u32 = 1 << 8;
 
+/// The part of a regime ([`Forces::regime`] bits) that selects the force laws
+/// ([`Model::forces_in`]): each tyre carries load with both its bits set, a stop with both of
+/// its bits, and the direction of the LuGre law.
+pub fn effective_regime(r: u32) -> u32 {
+    let both = |a: u32, b: u32| r & (a | b) == (a | b);
+    (both(REGIME_FRONT_TYRE, REGIME_FRONT_PUSHING) as u32)
+        | (both(REGIME_REAR_TYRE, REGIME_REAR_PUSHING) as u32) << 1
+        | (both(REGIME_STOP_COMPRESSION, REGIME_BUMP_PUSHING) as u32) << 2
+        | (both(REGIME_STOP_EXTENSION, REGIME_REBOUND_PUSHING) as u32) << 3
+        | ((r & REGIME_COMPRESSING != 0) as u32) << 4
+}
+
 /// The regime of switching-function values `g` ([`Model::switching`]): bit i set where g_i > 0.
 pub fn regime_of(g: &[f64]) -> u32 {
     g.iter().enumerate().fold(0, |r, (i, v)| if *v > 0.0 { r | (1 << i) } else { r })

@@ -105,6 +105,17 @@ impl<'a> OdeSystem for Driven<'a> {
     }
     fn hold(&self, regime: u32) {
         self.held.set(Some(regime));
+        // the evaluations from here on are in this regime: the outputs of a step after a
+        // switch need not fall back to the equations of motion
+        let mut l = self.log.get();
+        (l.any, l.all, l.last) = (regime, regime, regime);
+        self.log.set(l);
+    }
+    fn release(&self) {
+        self.held.set(None);
+    }
+    fn effective(&self, regime: u32) -> u32 {
+        crate::model::effective_regime(regime)
     }
 }
 
@@ -124,13 +135,13 @@ pub struct RunOptions {
 }
 
 /// Default relative tolerance of Dopri5 (docs/model.md section 8: with the switches located,
-/// 0.35 % of the RMS pointwise on the case-IV runs, as 5e-6 gave without location).
+/// 0.43 % of the RMS pointwise from a converged run on the 20-s case-IV run; 5e-6 gave 0.23 %
+/// without location).
 pub const RTOL_DOPRI5: f64 = 2e-5;
 /// Default relative tolerance of Ark4: its error estimate is of the embedded 3rd-order solution;
-/// at 1e-6 it gives the accuracy of Dopri5 at 2e-5 on the case-IV runs, and looser values
-/// let a fast friction reversal of the valve-open run err by more than 1 % of the RMS
-/// (docs/model.md section 8).
-pub const RTOL_ARK4: f64 = 1e-6;
+/// at 7e-7 halving it moves no channel of the 40-s valve-open run by more than 0.7 % of its
+/// RMS, where 1e-6 reached 1.0 % at one fast friction reversal (docs/model.md section 8).
+pub const RTOL_ARK4: f64 = 7e-7;
 /// Default absolute tolerance as a fraction of the relative one.
 pub const ATOL_PER_RTOL: f64 = 1.0 / 50.0;
 

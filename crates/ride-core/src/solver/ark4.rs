@@ -173,7 +173,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                             *v += w[j] * kv;
                         }
                     }
-                })?
+                }, &mut stats)?
             } else {
                 Verdict::Keep
             })
@@ -187,7 +187,8 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                 h = hc;
                 continue;
             }
-            Some(Verdict::SwitchedAtStart) => {
+            Some(Verdict::SwitchedAtStart | Verdict::Release) => {
+                // the regime changed (or was released) at the start: f there again
                 stats.n_rejected += 1;
                 sys.rhs(t, &y, &mut k[0])?;
                 stats.n_rhs += 1;

@@ -109,12 +109,13 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                     for i in 0..n {
                         out[i] = rc[i] + th * (rc[n + i] + th1 * (rc[2 * n + i] + th * (rc[3 * n + i] + th1 * rc[4 * n + i])));
                     }
-                })?
+                }, &mut stats)?
             } else {
                 Verdict::Keep
             };
             match verdict {
-                Verdict::SwitchedAtStart => {
+                Verdict::SwitchedAtStart | Verdict::Release => {
+                    // the regime changed (or was released) at the start: f there again
                     stats.n_rejected += 1;
                     sys.rhs(t, &y, &mut k1)?;
                     stats.n_rhs += 1;

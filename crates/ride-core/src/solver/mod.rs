@@ -63,6 +63,15 @@ pub trait OdeSystem {
     /// Evaluate f in the regime `regime` (bit i set: g_i > 0) until told otherwise, whatever
     /// the signs of g at the state evaluated (the smooth continuation of each regime).
     fn hold(&self, _regime: u32) {}
+    /// Evaluate f in the regime of each state evaluated, until the next [`OdeSystem::hold`]
+    /// (a step across switches that chatter).
+    fn release(&self) {}
+    /// The part of a regime that selects f: two regimes with the same value evaluate the same
+    /// f (default: the regime itself). A switch that leaves it unchanged is made without being
+    /// located.
+    fn effective(&self, regime: u32) -> u32 {
+        regime
+    }
 }
 
 #[derive(Clone, Debug)]

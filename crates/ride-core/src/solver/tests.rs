@@ -368,7 +368,7 @@ fn located_switches_follow_the_closed_form_and_beat_stepping_across() {
 fn a_sliding_switch_does_not_stall_the_integration() {
     // x' = -sgn(x): from x = 0.5 the state reaches the switch at t = 0.5 and then every regime
     // drives it straight back across (a sliding mode); the switches at the start of a step are
-    // bounded per instant, so the run ends, staying within a step of the switch
+    // bounded per instant, so the run ends
     struct Sliding {
         held: std::cell::Cell<Option<u32>>,
     }
@@ -408,7 +408,11 @@ fn a_sliding_switch_does_not_stall_the_integration() {
             Ok(())
         })
         .unwrap();
-        assert!(x_end.abs() <= 0.01 + 1e-12, "{method:?}: x(1) = {x_end}");
+        // the chattering steps run with the regime released (each state in its own), so the
+        // state stays on the switch (observed |x(1)| < 2e-15; held across a step it would
+        // drift by up to h_max = 0.01), and every switch made is counted (150 and 126)
+        assert!(x_end.abs() < 1e-9, "{method:?}: x(1) = {x_end}");
+        assert!(s.n_switches > 50, "{method:?}: {s:?}");
         assert!(s.n_steps < 20_000, "{method:?}: {s:?}");
     }
 }
