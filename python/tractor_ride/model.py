@@ -87,7 +87,7 @@ class SolverOptions:
     rtol : float, optional
         Relative tolerance of the adaptive methods [-]; default the method's: 2e-5 for
         ``"dopri5"``, 7e-7 for ``"ark4"`` (whose error estimate is of order 3), chosen so that
-        halving them moves no channel of the case-IV runs by more than about 0.7 % of its RMS
+        halving them moves no channel of the case-IV runs by more than about 0.8 % of its RMS
         (docs/model.md, section 8).
     atol : float, optional
         Absolute tolerance [m, m/s, rad, rad/s; gas volumes relative to their precharge volume];

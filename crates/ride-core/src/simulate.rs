@@ -139,7 +139,7 @@ pub struct RunOptions {
 /// without location).
 pub const RTOL_DOPRI5: f64 = 2e-5;
 /// Default relative tolerance of Ark4: its error estimate is of the embedded 3rd-order solution;
-/// at 7e-7 halving it moves no channel of the 40-s valve-open run by more than 0.7 % of its
+/// at 7e-7 halving it moves no channel of the 40-s valve-open run by more than 0.8 % of its
 /// RMS, where 1e-6 reached 1.0 % at one fast friction reversal (docs/model.md section 8).
 pub const RTOL_ARK4: f64 = 7e-7;
 /// Default absolute tolerance as a fraction of the relative one.

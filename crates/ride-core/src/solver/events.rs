@@ -7,21 +7,27 @@
 //! Here instead (Hairer, Norsett & Wanner, "Solving Ordinary Differential Equations I", 2nd ed.,
 //! section II.6, "Discontinuous equations"): every step is integrated with the regime held
 //! ([`OdeSystem::hold`]), so the method sees a smooth right-hand side; after an accepted step
-//! the switching functions are evaluated at its end, and where one changed sign its root is
-//! found on the step's dense output (Illinois regula falsi, to [`T_TOL`]). The step is then
-//! repeated up to the root, the regime switched there and the method restarted (f
-//! re-evaluated in the new regime). Taking the state at the root from the dense output
-//! instead saves the repeated step but was less accurate on the tractor model at every
-//! tolerance (docs/model.md section 8). A switch found at the very start of a step (a regime that the state
-//! leaves at once, e.g. a grazing contact) is switched without a step, at most [`MAX_FLIPS`]
-//! times at one instant; after that the step is taken across it as a method without location
-//! would (chatter).
+//! the switching functions are evaluated at its middle and its end, every sign change between
+//! these points and the start is located on the step's dense output (Illinois regula falsi,
+//! to [`T_TOL`]; an excursion of a function off its side and back is found when it contains
+//! the middle, one shorter than half a step may be missed), and the regime after each is that
+//! of the signs of all functions there. The first change of the force laws
+//! ([`OdeSystem::effective`]) is the switch: the step is repeated up to it, the regime switched
+//! there and the method restarted (f re-evaluated in the new regime); sign changes that leave
+//! the laws alone are followed without a cut. Taking the state at the root from the dense
+//! output instead saves the repeated step but was less accurate on the tractor model at every
+//! tolerance (docs/model.md section 8). A switch found at the very start of a step (a regime
+//! that the state leaves at once, e.g. a grazing contact) is made without a step, at most
+//! [`MAX_FLIPS`] times at one instant; after that the regime is released for one step
+//! ([`OdeSystem::release`]: each state evaluated in its own regime, as a method without
+//! location would; chatter).
 
 use super::{OdeSystem, SolveError, Stats};
 
 /// Time resolution of a located switch [s] (relative to max(1, |t|)).
 pub const T_TOL: f64 = 1e-12;
-/// Switches at the start of a step allowed at one instant before a step crosses them.
+/// Switches at the start of a step allowed at one instant before the regime is released for a
+/// step.
 pub const MAX_FLIPS: usize = 4;
 /// In a step cut to reach a switch, other switches found within this last fraction of it are
 /// made at its end with that one (the dense outputs of the two steps place a root differently
@@ -33,7 +39,8 @@ pub const END_FRACTION: f64 = 0.01;
 pub(crate) enum Verdict {
     /// Keep it; no switch of the force laws within it.
     Keep,
-    /// Keep it and switch the regime at its end (then restart: f in the new regime).
+    /// Keep it and switch the regime at its end (the method restarts, f re-evaluated, when a
+    /// force law changes).
     KeepAndSwitch,
     /// Discard it and take this step instead, up to the first switch (whose regime changes at
     /// the end of that step).
@@ -118,17 +125,15 @@ impl Switching {
         self.pending.is_some()
     }
 
-    fn on(&self, i: usize) -> bool {
-        self.regime & (1 << i) != 0
-    }
-
     /// Check the accepted step from (t, y) of size h ending at y1, whose dense output
     /// `interp(theta, out)` gives the state at t + theta h. The switching functions are
-    /// evaluated at the end and the middle of the step (a function that leaves its side and
-    /// returns within half a step is found by the middle); the switches found are taken in
-    /// time order, and the first that changes the force laws ([`OdeSystem::effective`]) is
-    /// located; the others before it are made with it, a switch that changes no law (a clip
-    /// crossing while the tyre is off the ground) is made without a cut.
+    /// evaluated at the end and the middle of the step, so that a function off its side over
+    /// an interval containing the middle is found even when it is back at the end (an
+    /// excursion shorter than half a step that misses the middle is not). Every sign change
+    /// found is located, the regime just after each is that of the signs of all functions
+    /// there, and the first that changes the force laws ([`OdeSystem::effective`]) is the
+    /// switch the step is cut to; changes before it that leave the laws alone (a tyre's
+    /// spring-damper force crossing zero while the tyre is off the ground) need no cut.
     pub(crate) fn check<S: OdeSystem, I: FnMut(f64, &mut [f64])>(
         &mut self,
         sys: &S,
@@ -157,51 +162,52 @@ impl Switching {
         let mid = sys.switches(t + 0.5 * h, &yt, &mut self.gm);
         self.yt = yt;
         mid?;
-        // a step cut to reach switches makes them at its end
-        let forced = match self.pending.take() {
-            Some((bits, cut)) if cut == h => bits,
-            _ => 0,
+        // a step cut to reach a switch makes it at its end: the switched functions take the
+        // regime the switch leads to, the others the signs at the end
+        let (target, forced) = match self.pending.take() {
+            Some((target, cut)) if cut == h => (target, target ^ self.regime),
+            _ => (self.regime, 0),
         };
         self.resume = self.resume.filter(|_| forced != 0);
-        // the other switches within the step, in time order: (theta, index)
-        let mut found: Vec<(f64, usize)> = Vec::new();
-        for i in 0..self.n {
-            if forced & (1 << i) != 0 {
-                continue;
-            }
-            let (mid_off, end_off) = ((self.gm[i] > 0.0) != self.on(i), (self.g1[i] > 0.0) != self.on(i));
-            let th = if mid_off {
-                let fa = if (self.g0[i] > 0.0) == self.on(i) { self.g0[i] } else { 0.0 };
-                self.locate(sys, t, h, i, (0.0, fa), (0.5, self.gm[i]), &mut interp)?
-            } else if end_off {
-                self.locate(sys, t, h, i, (0.5, self.gm[i]), (1.0, self.g1[i]), &mut interp)?
+        let at_end_regime = (regime_of(&self.g1) & !forced) | (target & forced);
+        // Checkpoints (theta, signs) from the start (the regime), the middle and the end. Where
+        // two neighbours differ in the sign of a function (other than those being switched) a
+        // sign change lies between them: it is located, and the last point before it and the
+        // first past it (1e-12 s apart) become checkpoints, until every pair of neighbours
+        // either agrees or is that close. The functions' signs at each point give the regime
+        // there.
+        let mask = !forced & if self.n >= 32 { u32::MAX } else { (1u32 << self.n) - 1 };
+        let mut pts: Vec<(f64, u32)> = vec![(0.0, self.regime), (0.5, regime_of(&self.gm)), (1.0, regime_of(&self.g1))];
+        for _ in 0..4 * self.n + 8 {
+            let open = pts.windows(2).position(|w| (w[0].1 ^ w[1].1) & mask != 0 && (w[1].0 - w[0].0) * h > tol);
+            let Some(k) = open else { break };
+            let ((ta, ra), (tb, _)) = (pts[k], pts[k + 1]);
+            let j = ((ra ^ pts[k + 1].1) & mask).trailing_zeros() as usize;
+            let bit = 1u32 << j;
+            let on_a = ra & bit != 0;
+            let ga = if ta == 0.0 {
+                if (self.g0[j] > 0.0) == on_a { self.g0[j] } else { 0.0 }
             } else {
-                continue;
+                self.value_at(sys, t, h, ta, j, &mut interp)?
             };
-            found.push((th, i));
-        }
-        found.sort_by(|a, b| a.0.total_cmp(&b.0));
-        // the first switch that changes a force law, and every switch up to it
-        let mut r = self.regime;
-        let mut bits = 0u32;
-        let mut first: Option<f64> = None;
-        for &(th, i) in &found {
-            if let Some(f) = first {
-                if (th - f) * h > tol {
-                    break;
-                }
+            let gb = self.value_at(sys, t, h, tb, j, &mut interp)?;
+            let (a, b) = self.locate(sys, t, h, j, (ta, ga, on_a), (tb, gb), &mut interp)?;
+            // the last point on the old side of j and the first past it, j's sign imposed
+            let mut ins = Vec::with_capacity(2);
+            if a > ta {
+                ins.push((a, (self.regime_at(sys, t, h, a, &mut interp)? & !bit) | (ra & bit)));
             }
-            let r2 = r ^ (1 << i);
-            if first.is_none() && sys.effective(r2) != sys.effective(r) {
-                first = Some(th);
+            if b < tb {
+                ins.push((b, (self.regime_at(sys, t, h, b, &mut interp)? & !bit) | (!ra & bit)));
             }
-            r = r2;
-            bits |= 1 << i;
+            pts.splice(k + 1..k + 1, ins);
         }
-        let Some(first) = first else {
-            // no law changes within the step: make the switches at its end
-            let all = found.iter().fold(0u32, |b, (_, i)| b | (1 << i));
-            self.next = self.regime ^ forced ^ all;
+        // the first point where the force laws change, with the switched functions held
+        let law = sys.effective(self.regime);
+        let held = |r: u32| (r & mask) | (self.regime & forced);
+        let first = pts.iter().skip(1).take_while(|(th, _)| *th < 1.0).find(|(_, r)| sys.effective(held(*r)) != law).map(|(th, r)| (*th, held(*r)));
+        let Some((first, after)) = first else {
+            self.next = at_end_regime;
             return Ok(if self.next != self.regime { Verdict::KeepAndSwitch } else { Verdict::Keep });
         };
         if first * h <= tol {
@@ -218,23 +224,44 @@ impl Switching {
                 return Ok(Verdict::Release);
             }
             self.flips += 1;
-            stats.n_switches += (sys.effective(self.regime) ^ sys.effective(self.regime ^ bits)).count_ones() as usize;
-            self.regime ^= bits;
-            self.next = self.regime;
+            stats.n_switches += (law ^ sys.effective(after)).count_ones() as usize;
+            self.regime = after;
+            self.next = after;
             sys.hold(self.regime);
             return Ok(Verdict::SwitchedAtStart);
         }
         let at_end = if forced != 0 { (1.0 - END_FRACTION) * h } else { h - tol };
         if first * h >= at_end {
-            let all = found.iter().fold(0u32, |b, (_, i)| b | (1 << i));
-            self.next = self.regime ^ forced ^ all;
+            self.next = at_end_regime;
             return Ok(Verdict::KeepAndSwitch);
         }
-        // repeat the step up to the first switch of a law (landing just past it, on the new
-        // side), making the switches before it with it
-        self.pending = Some((bits, first * h));
-        self.resume = Some(h);
+        // repeat the step up to the first change of the laws (landing just past it, on the
+        // new side), ending in the regime there
+        self.pending = Some((after, first * h));
+        if self.resume.is_none() {
+            self.resume = Some(h);
+        }
         Ok(Verdict::Cut(first * h))
+    }
+
+    /// The value of switching function j at t + theta h (dense output).
+    fn value_at<S: OdeSystem, I: FnMut(f64, &mut [f64])>(&mut self, sys: &S, t: f64, h: f64, theta: f64, j: usize, interp: &mut I) -> Result<f64, SolveError> {
+        if theta == 1.0 {
+            return Ok(self.g1[j]);
+        }
+        if theta == 0.5 {
+            return Ok(self.gm[j]);
+        }
+        interp(theta, &mut self.yt);
+        sys.switches(t + theta * h, &self.yt, &mut self.gt)?;
+        Ok(self.gt[j])
+    }
+
+    /// The regime of the signs of the switching functions at t + theta h (dense output).
+    fn regime_at<S: OdeSystem, I: FnMut(f64, &mut [f64])>(&mut self, sys: &S, t: f64, h: f64, theta: f64, interp: &mut I) -> Result<u32, SolveError> {
+        interp(theta, &mut self.yt);
+        sys.switches(t + theta * h, &self.yt, &mut self.gt)?;
+        Ok(regime_of(&self.gt))
     }
 
     /// After a kept step: the regime it ends in becomes current (held, when it changed) and
@@ -258,15 +285,15 @@ impl Switching {
         (restart, self.resume.take())
     }
 
-    /// The first theta in (a, b] of the step at which switching function i has left the side
-    /// of the current regime, given its values `fa` at a (on the regime's side, or 0: at
-    /// theta = 0 the sign is taken as the regime's, as a switch just made may leave g_i a
+    /// The bracket (a', b'), a <= a' < b' <= b, 1e-12 s wide, of the first sign change of
+    /// switching function i in (a, b]: i has the side `on_a` (positive or not) at a' and the
+    /// other at b'. Given its values `fa` at a (on that side, or 0:
+    /// at theta = 0 the side is taken as the regime's, as a switch just made may leave g_i a
     /// rounding error on the other side) and `fb` at b (off it); Illinois regula falsi on the
     /// dense output.
     #[allow(clippy::too_many_arguments)]
-    fn locate<S: OdeSystem, I: FnMut(f64, &mut [f64])>(&mut self, sys: &S, t: f64, h: f64, i: usize, (a0, fa0): (f64, f64), (b0, fb0): (f64, f64), interp: &mut I) -> Result<f64, SolveError> {
-        let on = self.on(i);
-        let side = |v: f64| (v > 0.0) == on;
+    fn locate<S: OdeSystem, I: FnMut(f64, &mut [f64])>(&mut self, sys: &S, t: f64, h: f64, i: usize, (a0, fa0, on_a): (f64, f64, bool), (b0, fb0): (f64, f64), interp: &mut I) -> Result<(f64, f64), SolveError> {
+        let side = |v: f64| (v > 0.0) == on_a;
         let (mut a, mut fa) = (a0, fa0);
         let (mut b, mut fb) = (b0, fb0);
         let tol = T_TOL * t.abs().max(1.0) / h.abs().max(f64::MIN_POSITIVE);
@@ -298,6 +325,6 @@ impl Switching {
                 last_side = -1;
             }
         }
-        Ok(b)
+        Ok((a, b))
     }
 }

@@ -133,7 +133,9 @@ pub struct Stats {
     pub n_rejected: usize,
     pub h_smallest: f64,
     pub h_largest: f64,
-    /// Switches located and made (sign changes of the switching functions, [`events`]).
+    /// Changes of the force laws made at located switches ([`events`]; each law of
+    /// [`OdeSystem::effective`] that changed counts once; sign changes that change no law do
+    /// not count).
     pub n_switches: usize,
 }
 

@@ -416,3 +416,80 @@ fn a_sliding_switch_does_not_stall_the_integration() {
         assert!(s.n_steps < 20_000, "{method:?}: {s:?}");
     }
 }
+
+/// Two switching functions of time alone (a tyre's spring and spring-damper force, say): the
+/// law changes only when both are positive ("loaded"), and y' = 1 while loaded, so y(T) is the
+/// loaded time. Steps of 1 s (h0 = h_max) span the excursions of either function.
+mod two_bits {
+    use super::*;
+    use std::cell::Cell;
+
+    pub struct Loaded {
+        pub g: fn(f64) -> [f64; 2],
+        pub held: Cell<Option<u32>>,
+    }
+
+    impl OdeSystem for Loaded {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, t: f64, _y: &[f64], dy: &mut [f64]) -> Result<(), SolveError> {
+            let r = self.held.get().unwrap_or_else(|| {
+                let g = (self.g)(t);
+                (g[0] > 0.0) as u32 | ((g[1] > 0.0) as u32) << 1
+            });
+            dy[0] = self.effective(r) as f64;
+            Ok(())
+        }
+        fn n_switches(&self) -> usize {
+            2
+        }
+        fn switches(&self, t: f64, _y: &[f64], g: &mut [f64]) -> Result<(), SolveError> {
+            g.copy_from_slice(&(self.g)(t));
+            Ok(())
+        }
+        fn hold(&self, regime: u32) {
+            self.held.set(Some(regime));
+        }
+        fn release(&self) {
+            self.held.set(None);
+        }
+        fn effective(&self, regime: u32) -> u32 {
+            (regime == 3) as u32
+        }
+    }
+
+    pub fn run(method: Method, g: fn(f64) -> [f64; 2], t_end: f64) -> (f64, Stats) {
+        let sys = Loaded { g, held: Cell::new(None) };
+        let o = Options { method, rtol: 1e-8, atol: vec![1e-10], h0: 1.0, h_max: 1.0, h_min: 1e-14, max_steps: 100_000 };
+        let mut y_end = f64::NAN;
+        let s = integrate(&sys, 0.0, &[0.0], t_end, &[t_end], &o, |_, y, _| {
+            y_end = y[0];
+            Ok(())
+        })
+        .unwrap();
+        (y_end, s)
+    }
+}
+
+#[test]
+fn a_switch_within_a_step_is_judged_by_the_signs_of_all_functions() {
+    // (spring, law): loaded where both are positive
+    let cases: [(fn(f64) -> [f64; 2], f64, f64, usize); 3] = [
+        // the spring dips below zero over (0.3, 0.6) and is back before the law turns
+        // positive at 0.7: loaded from 0.7
+        (|t| [(t - 0.3) * (t - 0.6), t - 0.7], 2.0, 1.3, 1),
+        // the law is positive over (0.3, 0.6) and from 0.9, the spring from 0.8: loaded
+        // from 0.9, not from 0.8
+        (|t| [t - 0.8, (t - 0.3) * (t - 0.6) * (t - 0.9)], 3.0, 2.1, 1),
+        // the spring is positive only over (0.3, 0.6), the law from 0.8: never loaded
+        (|t| [-(t - 0.3) * (t - 0.6), t - 0.8], 2.0, 0.0, 0),
+    ];
+    for method in [Method::Dopri5, Method::Ark4] {
+        for (k, (g, t_end, loaded, switches)) in cases.iter().enumerate() {
+            let (y, s) = two_bits::run(method, *g, *t_end);
+            assert!((y - loaded).abs() < 1e-9, "{method:?} case {k}: loaded {y} s, exactly {loaded} ({s:?})");
+            assert_eq!(s.n_switches, *switches, "{method:?} case {k}: {s:?}");
+        }
+    }
+}
