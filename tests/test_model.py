@@ -224,7 +224,7 @@ def test_valve9_open_caps_the_explicit_step_at_the_transfer_stability_limit():
     imex = tr.simulate(None, road, 2.0, valve9="open", duration=1.0, fs=50.0)
     # the default picks the explicit method with valve 9 closed and the IMEX one when open,
     # which treats the transfer implicitly and needs no cap
-    assert closed.meta["solver"]["method"] == "dopri5" and closed.meta["solver"]["rtol"] == 2e-5
+    assert closed.meta["solver"]["method"] == "dopri5" and closed.meta["solver"]["rtol"] == 1e-5
     assert imex.meta["solver"]["method"] == "ark4" and imex.meta["solver"]["rtol"] == 7e-7
     assert imex.meta["solver"]["h_max"] == tr.SolverOptions().h_max
     assert imex.meta["solver"]["n_steps"] < opened.meta["solver"]["n_steps"]

@@ -85,7 +85,7 @@ class SolverOptions:
         :func:`transfer_rate`, about 1600 1/s), and ``"dopri5"`` otherwise (docs/model.md,
         section 8). The method a run used is in ``res.meta["solver"]["method"]``.
     rtol : float, optional
-        Relative tolerance of the adaptive methods [-]; default the method's: 2e-5 for
+        Relative tolerance of the adaptive methods [-]; default the method's: 1e-5 for
         ``"dopri5"``, 7e-7 for ``"ark4"`` (whose error estimate is of order 3), chosen so that
         halving them moves no channel of the case-IV runs by more than about 0.8 % of its RMS
         (docs/model.md, section 8).
