@@ -59,34 +59,29 @@ impl TreeMass {
     /// x_b and phi_b entries only.
     #[inline(always)]
     pub fn add_x(&mut self, w: f64, u: &TRow) {
-        debug_assert!(u.base[1] == 0.0, "x row with a z_b entry: {u:?}");
-        let (b0, c) = (u.base[0], u.base[2]);
-        self.k[0][0] += w * b0 * b0;
-        self.k[2][0] += w * b0 * c;
-        self.k[2][2] += w * c * c;
-        if u.leaf != NO_LEAF {
-            let l = u.leaf - NB;
-            let wv = w * u.v;
-            self.d[l] += wv * u.v;
-            self.b[l][0] += wv * b0;
-            self.b[l][2] += wv * c;
-        }
+        self.add_translation::<0>(w, u);
     }
 
     /// [`TreeMass::add`] for the z-velocity row of a body: base part (0, 1, c) on the chassis
     /// and the hitch, (0, 0, 0) for a body with its own height coordinate.
     #[inline(always)]
     pub fn add_z(&mut self, w: f64, u: &TRow) {
-        debug_assert!(u.base[0] == 0.0, "z row with an x_b entry: {u:?}");
-        let (b1, c) = (u.base[1], u.base[2]);
-        self.k[1][1] += w * b1 * b1;
-        self.k[2][1] += w * b1 * c;
+        self.add_translation::<1>(w, u);
+    }
+
+    /// A translation row whose base part is zero on the other translation (index 1 - A).
+    #[inline(always)]
+    fn add_translation<const A: usize>(&mut self, w: f64, u: &TRow) {
+        debug_assert!(u.base[1 - A] == 0.0, "translation row {A} with an entry on the other: {u:?}");
+        let (b, c) = (u.base[A], u.base[2]);
+        self.k[A][A] += w * b * b;
+        self.k[2][A] += w * b * c;
         self.k[2][2] += w * c * c;
         if u.leaf != NO_LEAF {
             let l = u.leaf - NB;
             let wv = w * u.v;
             self.d[l] += wv * u.v;
-            self.b[l][1] += wv * b1;
+            self.b[l][A] += wv * b;
             self.b[l][2] += wv * c;
         }
     }
@@ -192,6 +187,32 @@ impl TreeMass {
 mod tests {
     use super::*;
     use crate::linalg::ldlt_solve;
+
+    #[test]
+    fn structured_rows_add_as_general_rows() {
+        // x rows (b, 0, c), z rows (0, b, c) and angle rows (0, 0, c), with and without a leaf
+        let mut general = TreeMass::default();
+        let mut structured = TreeMass::default();
+        let cases = [
+            ([1.0, 0.0, 0.37], NB + 1, 0.6),
+            ([1.0, 0.0, -0.2], NO_LEAF, 0.0),
+            ([0.0, 1.0, -1.3], NB + 4, -0.8),
+            ([0.0, 0.0, 0.0], NB + 2, 1.0),
+            ([0.0, 0.0, -1.0], NB + 4, 0.45),
+            ([0.0, 0.0, 0.0], NB + 2, -1.0),
+        ];
+        for (k, (base, leaf, v)) in cases.into_iter().enumerate() {
+            let u = TRow { base, leaf, v };
+            let w = 3.0 + k as f64;
+            general.add(w, &u);
+            match k {
+                0 | 1 => structured.add_x(w, &u),
+                2 | 3 => structured.add_z(w, &u),
+                _ => structured.add_angle(w, &u),
+            }
+        }
+        assert_eq!(general.dense(), structured.dense());
+    }
 
     /// Rows with the tree's structure: base entries and at most one leaf each.
     fn rows(seed: u64) -> Vec<(f64, TRow)> {

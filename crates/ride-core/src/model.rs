@@ -12,6 +12,7 @@ use crate::fourbar::HitchPose;
 use crate::kinematics::*;
 use crate::mass::TreeMass;
 use crate::road::RoadInput;
+use crate::solver::events::regime_of;
 use crate::strut::{direction, evaluate as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stop_at, stop_energy, Stop, StrutState};
 use crate::vec2::{dot, norm, scale, sub, V2};
 
@@ -145,10 +146,6 @@ pub fn effective_regime(r: u32) -> u32 {
         | ((r & REGIME_COMPRESSING != 0) as u32) << 4
 }
 
-/// The regime of switching-function values `g` ([`Model::switching`]): bit i set where g_i > 0.
-pub fn regime_of(g: &[f64]) -> u32 {
-    g.iter().enumerate().fold(0, |r, (i, v)| if *v > 0.0 { r | (1 << i) } else { r })
-}
 
 #[derive(Clone, Debug)]
 pub struct ModelError {

@@ -180,21 +180,11 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
         } else {
             None
         };
-        match verdict {
-            Some(Verdict::Cut(hc)) => {
-                // repeat the step up to the first switch
-                stats.n_rejected += 1;
-                h = hc;
+        if let Some(v) = verdict {
+            if let Some(h_retry) = v.retry(sys, t, &y, &mut k[0], h, &mut stats)? {
+                h = h_retry;
                 continue;
             }
-            Some(Verdict::SwitchedAtStart | Verdict::Release) => {
-                // the regime changed (or was released) at the start: f there again
-                stats.n_rejected += 1;
-                sys.rhs(t, &y, &mut k[0])?;
-                stats.n_rhs += 1;
-                continue;
-            }
-            _ => {}
         }
         if e <= 1.0 {
             sys.check(t + h, &y1)?;
@@ -221,17 +211,14 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                 next_out += 1;
             }
             // f at the end, in the regime of the next step: the first stage of the next step
-            let (_, resume) = sw.advance(sys, &mut stats);
+            let (_, h_next) = sw.advance(sys, &mut stats, control.accept(e, h, opts.h_max), opts.h_max);
             sys.rhs(t_new, &y1, &mut f1)?;
             stats.n_rhs += 1;
             check_finite(sys, t_new, &f1, "derivative")?;
             std::mem::swap(&mut k[0], &mut f1);
             std::mem::swap(&mut y, &mut y1);
             t = t_new;
-            h = control.accept(e, h, opts.h_max);
-            if let Some(r) = resume {
-                h = h.max(r.min(opts.h_max));
-            }
+            h = h_next;
         } else {
             stats.n_rejected += 1;
             h = control.reject(e, h);

@@ -113,22 +113,10 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
             } else {
                 Verdict::Keep
             };
-            match verdict {
-                Verdict::SwitchedAtStart | Verdict::Release => {
-                    // the regime changed (or was released) at the start: f there again
-                    stats.n_rejected += 1;
-                    sys.rhs(t, &y, &mut k1)?;
-                    stats.n_rhs += 1;
-                    continue;
-                }
-                Verdict::Cut(hc) => {
-                    // repeat the step up to the first switch
-                    stats.n_rejected += 1;
-                    h = hc;
-                    continue;
-                }
-                Verdict::Keep | Verdict::KeepAndSwitch => {}
-            };
+            if let Some(h_retry) = verdict.retry(sys, t, &y, &mut k1, h, &mut stats)? {
+                h = h_retry;
+                continue;
+            }
             sys.check(t + h, &y1)?;
             stats.accepted(h);
             let t_new = if last { t_end } else { t + h };
@@ -150,7 +138,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
                 output(to, &yi, &ypi)?;
                 next_out += 1;
             }
-            let (switched, resume) = sw.advance(sys, &mut stats);
+            let (switched, h_next) = sw.advance(sys, &mut stats, control.accept(e, h, opts.h_max), opts.h_max);
             if switched {
                 // restart in the new regime
                 sys.rhs(t_new, &y1, &mut k7)?;
@@ -160,10 +148,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
             std::mem::swap(&mut k1, &mut k7);
             std::mem::swap(&mut y, &mut y1);
             t = t_new;
-            h = control.accept(e, h, opts.h_max);
-            if let Some(r) = resume {
-                h = h.max(r.min(opts.h_max));
-            }
+            h = h_next;
         } else {
             stats.n_rejected += 1;
             h = control.reject(e, h);

@@ -54,6 +54,27 @@ pub(crate) enum Verdict {
     Release,
 }
 
+impl Verdict {
+    /// For a verdict that discards the step, the step to take instead from (t, y), with f at
+    /// the start re-evaluated into `f0` where the regime changed (or was released) there; None
+    /// for a kept step. Discarded steps count as rejected.
+    pub(crate) fn retry<S: OdeSystem>(self, sys: &S, t: f64, y: &[f64], f0: &mut [f64], h: f64, stats: &mut Stats) -> Result<Option<f64>, SolveError> {
+        match self {
+            Verdict::Keep | Verdict::KeepAndSwitch => Ok(None),
+            Verdict::Cut(cut) => {
+                stats.n_rejected += 1;
+                Ok(Some(cut))
+            }
+            Verdict::SwitchedAtStart | Verdict::Release => {
+                stats.n_rejected += 1;
+                sys.rhs(t, y, f0)?;
+                stats.n_rhs += 1;
+                Ok(Some(h))
+            }
+        }
+    }
+}
+
 /// The switching state of an integration.
 pub(crate) struct Switching {
     n: usize,
@@ -80,7 +101,9 @@ pub(crate) struct Switching {
     next: u32,
 }
 
-fn regime_of(g: &[f64]) -> u32 {
+/// The regime of switching-function values `g`: bit i set where g_i > 0 (the contract of
+/// [`OdeSystem::hold`]).
+pub fn regime_of(g: &[f64]) -> u32 {
     g.iter().enumerate().fold(0, |r, (i, v)| if *v > 0.0 { r | (1 << i) } else { r })
 }
 
@@ -158,10 +181,7 @@ impl Switching {
         }
         let tol = T_TOL * t.abs().max(1.0);
         interp(0.5, &mut self.yt);
-        let yt = std::mem::take(&mut self.yt);
-        let mid = sys.switches(t + 0.5 * h, &yt, &mut self.gm);
-        self.yt = yt;
-        mid?;
+        sys.switches(t + 0.5 * h, &self.yt, &mut self.gm)?;
         // a step cut to reach a switch makes it at its end: the switched functions take the
         // regime the switch leads to, the others the signs at the end
         let (target, forced) = match self.pending.take() {
@@ -267,12 +287,12 @@ impl Switching {
     /// After a kept step: the regime it ends in becomes current (held, when it changed) and
     /// the switching functions at its end those of the next step's start. Returns whether the
     /// method must restart (f at the end re-evaluated: a force law changed, or the step ran
-    /// without a held regime) and, after a step cut to reach a switch, the step that was cut
-    /// (which the error test had accepted), to resume with instead of growing the step back
-    /// from the cut one.
-    pub(crate) fn advance<S: OdeSystem>(&mut self, sys: &S, stats: &mut Stats) -> (bool, Option<f64>) {
+    /// without a held regime) and the next step: the controller's `h_next`, or after a step cut
+    /// to reach a switch the step that was cut (which the error test had accepted, at most
+    /// `h_max`) when larger, so that the step size need not grow back from the cut one.
+    pub(crate) fn advance<S: OdeSystem>(&mut self, sys: &S, stats: &mut Stats, h_next: f64, h_max: f64) -> (bool, f64) {
         if self.n == 0 {
-            return (false, None);
+            return (false, h_next);
         }
         std::mem::swap(&mut self.g0, &mut self.g1);
         let law = (sys.effective(self.next) ^ sys.effective(self.regime)).count_ones() as usize;
@@ -282,7 +302,11 @@ impl Switching {
             self.regime = self.next;
             sys.hold(self.regime);
         }
-        (restart, self.resume.take())
+        let h_next = match self.resume.take() {
+            Some(r) => h_next.max(r.min(h_max)),
+            None => h_next,
+        };
+        (restart, h_next)
     }
 
     /// The bracket (a', b'), a <= a' < b' <= b, 1e-12 s wide, of the first sign change of
