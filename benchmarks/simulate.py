@@ -2,7 +2,9 @@
 
 Prints
   * seconds for case IV over the built-in 100 m track at 2 m/s (50 s simulated) at the default
-    accuracy on one thread, valve 9 closed and open;
+    accuracy on one thread, valve 9 closed and open (every channel and the states recorded);
+  * the same runs as a study makes them: the metric channels only, the tolerances chosen for
+    metrics (``SolverOptions(accuracy="metrics")``);
   * seconds per run for a batch of 256 runs on all cores (``tr.simulate_many``);
   * the ratio against scipy's ``solve_ivp`` (RK45, same tolerances) integrating the plain-numpy
     reference of the same equations (``tests/reference_model.py``). scipy is timed over the
@@ -58,6 +60,15 @@ def main(argv=None):
         print(f"single run, case IV, valve 9 {valve9:6s}: {sec * 1e3:8.1f} ms per 50-s run "
               f"({s['method']} rtol {s['rtol']:g}, {s['n_steps']} steps, {s['n_rejected']} rejected, {s['n_rhs']} rhs, "
               f"{sec / (s['n_rhs'] + res.time.size) * 1e9:.0f} ns per evaluation)")
+
+    # as a study runs it: the channels of the metrics only, tolerances chosen for metrics
+    for valve9 in ("closed", "open"):
+        sec, res = best_of(lambda: tr.simulate(p, road, 2.0, case="IV", valve9=valve9, duration=50.0,
+                                               solver=tr.SolverOptions(accuracy="metrics"),
+                                               channels=tr.METRIC_CHANNELS, states=False), a.repeat)
+        s = res.meta["solver"]
+        print(f"study run (metric channels, accuracy 'metrics'), valve 9 {valve9:6s}: {sec * 1e3:8.1f} ms per "
+              f"50-s run ({s['method']} rtol {s['rtol']:g}, {s['n_steps']} steps)")
 
     # batch: 256 runs with slightly different orifices so that no two are the same
     diam = np.linspace(2.0, 2.8, a.batch)

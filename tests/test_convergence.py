@@ -123,3 +123,23 @@ def test_linearisation_keeps_every_live_state():
     assert abs(lin.A[lin.states.index("axle_vel_z"), i]) > 0
     lin3 = tr.linearise(None, case="III")
     assert not any(s.startswith("accumulator") or s == "axle_z" for s in lin3.states)
+
+
+@pytest.mark.parametrize("valve9", ["closed", "open"])
+def test_metric_tolerances_keep_every_metric_converged(road, valve9):
+    # the studies' default (SolverOptions(accuracy="metrics")): each metric of comfort() within
+    # 0.1 % of a converged run and of a run at half the tolerances (measured: 0.015 %)
+    study = tr.SolverOptions(accuracy="metrics")
+    kw = dict(case="IV", valve9=valve9, duration=30.0, channels=tr.METRIC_CHANNELS, states=False)
+    a = tr.simulate(None, road, 1.21, solver=study, **kw)
+    used = a.meta["solver"]
+    assert (used["method"], used["rtol"]) == (("ark4", 2e-5) if valve9 == "open" else ("dopri5", 2e-4))
+    half = tr.simulate(None, road, 1.21, solver=tr.SolverOptions(method=used["method"], rtol=used["rtol"] / 2), **kw)
+    ref = tr.simulate(None, road, 1.21, solver=tr.SolverOptions(method=used["method"], rtol=1e-9, atol=1e-11), **kw)
+    m, mh, mr = a.comfort(), half.comfort(), ref.comfort()
+    assert len(m) >= 12
+    for k in mr:
+        assert abs(m[k] - mr[k]) < 1e-3 * abs(mr[k]), k
+        assert abs(m[k] - mh[k]) < 1e-3 * abs(mh[k]), k
+    # and it is worth it: fewer steps than the defaults for time histories
+    assert used["n_steps"] < 0.8 * tr.simulate(None, road, 1.21, **kw).meta["solver"]["n_steps"]

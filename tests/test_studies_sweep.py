@@ -64,9 +64,11 @@ def test_sweep_rows_equal_single_runs_and_speed_can_vary():
     assert len(res) == 8 and (res.table.status == "ok").all()
     row = res.table.iloc[5]  # open, speed 1.0? order: valve9, speed, volume
     assert (row.valve9, row.speed, row["strut.accumulator_volume"]) == ("open", 1.0, pytest.approx(0.8e-3))
+    # a study runs with the tolerances chosen for metrics and records the metrics' channels
     direct = tr.simulate(P.replace(**{"strut.accumulator_a_volume": "0.8 L",
                                       "strut.accumulator_b_volume": "0.8 L"}),
-                         ROAD, 1.0, case="IV", valve9="open", **SHORT).comfort()
+                         ROAD, 1.0, case="IV", valve9="open", solver=studies.study_solver(),
+                         **SHORT).comfort()
     for k, v in direct.items():
         assert row[k] == v
     assert row.valve9_diameter == pytest.approx(0.005)
@@ -146,7 +148,7 @@ def test_inputs_hash_is_independent_of_spelling():
 
 def test_metrics_selection():
     full = studies.sweep(P, ROAD, 1.21, vary={}, valve9="closed", **SHORT)
-    direct = tr.simulate(P, ROAD, 1.21, valve9="closed", **SHORT).comfort()
+    direct = tr.simulate(P, ROAD, 1.21, valve9="closed", solver=studies.study_solver(), **SHORT).comfort()
     assert set(direct) <= set(studies.METRICS)  # every metric has its column
     assert all(full.table[k][0] == v for k, v in direct.items())
     res = studies.sweep(P, ROAD, 1.21, vary={}, valve9="closed", metrics=["seat_wk_rms"], **SHORT)

@@ -36,12 +36,16 @@ class CoreModel:
     def strut(self, s: float, sdot: float, v_a: float, v_b: float, z: float | None = None) -> dict[str, float]: ...
     def simulate(self, dt: float, front: npt.NDArray[np.float64], rear: npt.NDArray[np.float64],
                  options: Mapping[str, float], method: str,
-                 y0: npt.NDArray[np.float64] | None = None) -> dict:
+                 y0: npt.NDArray[np.float64] | None = None, channels: Sequence[int] | None = None,
+                 states: bool = True) -> dict:
         """Run from y0 (default the equilibrium); RuntimeError(message, time, quantity) on failure.
 
         method: "auto", "dopri5", "ark4" or "rk4"; options rtol/atol 0 = the method's default.
+        channels: indices into CHANNELS to record, in that order (None: all; "channel_index" of
+        the result); states: whether to record the states ("states" empty otherwise).
         The result's "stats" carry the method and tolerances used."""
 
 def simulate_many(models: Sequence[CoreModel], dt: float, front: npt.NDArray[np.float64],
                   rear: npt.NDArray[np.float64], options: Mapping[str, float],
-                  method: str) -> list[dict | tuple[str, float, str]]: ...
+                  method: str, channels: Sequence[int] | None = None,
+                  states: bool = True) -> list[dict | tuple[str, float, str]]: ...

@@ -34,7 +34,7 @@ from .units import to_si
 
 __all__ = [
     "CASES", "VALVE9_PRESETS", "SolverOptions", "switches_for", "build", "simulate", "simulate_many",
-    "CHANNELS", "STATE_NAMES",
+    "CHANNELS", "STATE_NAMES", "METRIC_CHANNELS", "channels_of",
 ]
 
 CHANNELS: tuple[str, ...] = tuple(_core.CHANNELS)
@@ -98,6 +98,11 @@ class SolverOptions:
         Largest step [s].
     max_steps : int
         Work budget: the run fails beyond this many steps.
+    accuracy : {"histories", "metrics"}
+        What the default tolerances (rtol None) are chosen for: ``"histories"`` (default) the
+        time histories, as above; ``"metrics"`` run metrics (RMS, VDV, MTVV, crest factor of
+        ``Response.comfort()``): rtol 2e-4 for ``"dopri5"``, 2e-5 for ``"ark4"``, each metric
+        within about 0.02 % of a converged run (docs/model.md, section 8); the studies' default.
     """
 
     method: str = "auto"
@@ -106,6 +111,7 @@ class SolverOptions:
     h: float = 0.0
     h_max: float = 0.02
     max_steps: int = 20_000_000
+    accuracy: str = "histories"
 
     def __post_init__(self):
         if self.method not in ("auto", "dopri5", "ark4", "rk4"):
@@ -114,6 +120,8 @@ class SolverOptions:
             v = getattr(self, name)
             if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v) and 0 < v < 1):
                 raise ParameterError(f"solver {name} = {v!r}: allowed (0, 1) or None (the method's default)")
+        if self.accuracy not in ("histories", "metrics"):
+            raise ParameterError(f"solver accuracy = {self.accuracy!r}: allowed 'histories', 'metrics'")
         if self.method == "rk4" and not self.h > 0:
             raise ParameterError("solver h: the fixed-step method 'rk4' needs a step h > 0 [s]")
         if not (self.h >= 0 and self.h_max > 0 and self.max_steps > 0):
@@ -122,7 +130,8 @@ class SolverOptions:
     def as_core(self, fs: float, duration: float) -> dict[str, float]:
         # 0 = the method's default, resolved in the core per model
         return {"rtol": self.rtol or 0.0, "atol": self.atol or 0.0, "h": self.h, "h_max": self.h_max,
-                "max_steps": float(self.max_steps), "fs": fs, "duration": duration}
+                "max_steps": float(self.max_steps), "fs": fs, "duration": duration,
+                "metrics_accuracy": float(self.accuracy == "metrics")}
 
 
 def switches_for(case: str | None = "IV", **overrides: bool) -> dict[str, bool]:
@@ -239,6 +248,17 @@ def _road_inputs(road, speed, params: Params, duration) -> WheelInputs:
     return wheel_inputs(road, speed, wheelbase, duration=duration)
 
 
+def channels_of(case: str | None = "IV", **switches: bool) -> list[str]:
+    """The channels a run of a configuration records (those of switched-off elements dropped).
+
+    Parameters
+    ----------
+    case : {"I", "II", "III", "IV"} or None
+        Case (section 5), single switches overridden by keyword as in :func:`switches_for`.
+    """
+    return _channels_for(switches_for(case, **switches))
+
+
 def _channels_for(sw: Mapping[str, bool]) -> list[str]:
     skip = set()
     if not sw["front_suspension"]:
@@ -250,14 +270,41 @@ def _channels_for(sw: Mapping[str, bool]) -> list[str]:
     return [c for c in CHANNELS if c not in skip]
 
 
+#: Channels of the comfort and load metrics (``Response.comfort()``, tractor_ride.comfort.ride_summary):
+#: what a study records. All of them come from the core's lean outputs (docs/model.md section 8).
+METRIC_CHANNELS: tuple[str, ...] = (
+    "seat_acc_z", "cabin_floor_acc_z", "cabin_acc_z", "chassis_acc_x", "chassis_acc_z", "chassis_acc_pitch",
+    "implement_acc_z", "front_tyre_dynamic_load", "rear_tyre_dynamic_load", "strut_deflection",
+)
+
+
+def _selection(channels, sw: Mapping[str, bool]) -> list[int] | None:
+    """Indices into CHANNELS of the channels asked for (None: all of the configuration)."""
+    if channels is None:
+        return None
+    names = [channels] if isinstance(channels, str) else list(channels)
+    if not names:
+        raise ModelError("channels: an empty selection records nothing; None records all")
+    unknown = [c for c in names if c not in CHANNELS]
+    if unknown:
+        raise ModelError(f"channels: unknown {', '.join(map(repr, unknown))}; allowed: {', '.join(CHANNELS)}")
+    present = _channels_for(sw)
+    absent = [c for c in names if c not in present]
+    if absent:
+        raise ModelError(f"channels: {', '.join(absent)} not recorded in this configuration (the element "
+                         f"is switched off); available: {', '.join(present)}")
+    return [CHANNELS.index(c) for c in dict.fromkeys(names)]
+
+
 def _to_response(raw: dict, model: Assembled, road, inputs: WheelInputs, fs: float, case, solver, wall) -> Response:
     t = np.asarray(raw["time"])
     n = t.size
-    ch = np.asarray(raw["channels"]).reshape(len(CHANNELS), n)
-    st = np.asarray(raw["states"]).reshape(len(STATE_NAMES), n)
-    keep = _channels_for(model.switches)
-    channels = {name: ch[i] for i, name in enumerate(CHANNELS) if name in keep}
-    states = {name: st[i] for i, name in enumerate(STATE_NAMES)}
+    index = list(raw["channel_index"])
+    ch = np.asarray(raw["channels"]).reshape(len(index), n)
+    keep = set(_channels_for(model.switches))
+    channels = {CHANNELS[i]: ch[j] for j, i in enumerate(index) if CHANNELS[i] in keep}
+    st = np.asarray(raw["states"])
+    states = {} if st.size == 0 else {name: row for name, row in zip(STATE_NAMES, st.reshape(len(STATE_NAMES), n))}
     meta = {
         "case": case,
         "switches": dict(model.switches),
@@ -312,7 +359,7 @@ def _initial_state(model: Assembled, offsets) -> np.ndarray | None:
 
 def simulate(params=None, road: Profile | WheelInputs | None = None, speed: float = 2.0, *, case="IV",
              valve9=None, duration=None, fs: float = 500.0, solver: SolverOptions | None = None,
-             initial_state=None, **switches) -> Response:
+             initial_state=None, channels=None, states: bool = True, **switches) -> Response:
     """Simulate a run over a road from the static equilibrium.
 
     Parameters
@@ -335,6 +382,12 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     initial_state : mapping, optional
         Offsets from the static equilibrium by state name (``{"chassis_vel_z": 0.1}`` [SI]);
         default: start at rest in the equilibrium.
+    channels : sequence of str, optional
+        Channels to record (names of ``CHANNELS``; default all of the configuration). A
+        selection within the lean set of the core (accelerations, tyre loads, strut travel:
+        e.g. ``METRIC_CHANNELS``) costs a fraction of the full outputs (docs/model.md section 8).
+    states : bool
+        Whether to record the states (default True).
 
     Returns
     -------
@@ -357,10 +410,12 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     if not (math.isfinite(fs) and fs > 0):
         raise ParameterError(f"fs = {fs!r} Hz: allowed (0, inf)")
     t0 = _time.perf_counter()
+    sel = _selection(channels, model.switches)
     try:
         raw = model.core.simulate(inputs.dt, np.ascontiguousarray(inputs.front, dtype=float),
                                   np.ascontiguousarray(inputs.rear, dtype=float),
-                                  solver.as_core(fs, dur), solver.method, _initial_state(model, initial_state))
+                                  solver.as_core(fs, dur), solver.method, _initial_state(model, initial_state),
+                                  sel, bool(states))
     except RuntimeError as exc:
         raise _solver_error(exc) from None
     return _to_response(raw, model, road, inputs, fs, case, solver, _time.perf_counter() - t0)
@@ -368,7 +423,7 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
 
 def simulate_many(params_list: Sequence, road, speed: float = 2.0, *, case="IV", valve9=None,
                   duration=None, fs: float = 500.0, solver: SolverOptions | None = None,
-                  errors: str = "raise", **switches) -> list:
+                  errors: str = "raise", channels=None, states: bool = True, **switches) -> list:
     """Simulate many parameter sets over one road in parallel in the core (all cores).
 
     Parameters
@@ -376,6 +431,9 @@ def simulate_many(params_list: Sequence, road, speed: float = 2.0, *, case="IV",
     params_list : sequence of Params or mappings
     errors : {"raise", "return"}
         On a failing run raise its error, or put the error object in its place in the list.
+    channels, states
+        What each run records, as in :func:`simulate` (the selection must exist in the
+        configuration of every set).
 
     Returns
     -------
@@ -396,7 +454,7 @@ def simulate_many(params_list: Sequence, road, speed: float = 2.0, *, case="IV",
             out[i] = exc
     if not models:
         return out
-    # one batch per wheelbase: the rear-wheel input depends on it (eq. 1)
+    sel = _selection(channels, models[0].switches)  # one case for all: the same channels
     # one batch per wheelbase: the rear-wheel input depends on it (eq. 1)
     groups: dict[float, list[int]] = {}
     for j, mdl in enumerate(models):
@@ -410,7 +468,7 @@ def simulate_many(params_list: Sequence, road, speed: float = 2.0, *, case="IV",
         raws = _core.simulate_many([models[j].core for j in members], inputs.dt,
                                    np.ascontiguousarray(inputs.front, dtype=float),
                                    np.ascontiguousarray(inputs.rear, dtype=float),
-                                   solver.as_core(fs, dur), solver.method)
+                                   solver.as_core(fs, dur), solver.method, sel, bool(states))
         wall = (_time.perf_counter() - t0) / len(members)
         for j, raw in zip(members, raws):
             i = index[j]

@@ -36,7 +36,10 @@ fn main() {
         micro(&model, &road);
         return;
     }
-    let o = RunOptions { rtol, fs, duration: 50.0, ..Default::default() };
+    // LEAN=1: the channels of the comfort metrics only, without the states (as a study records)
+    let lean = std::env::var("LEAN").is_ok();
+    let channels = if lean { vec![0, 1, 2, 4, 5, 6, 7, 11, 12, 15] } else { Vec::new() };
+    let o = RunOptions { rtol, fs, duration: 50.0, channels, states: !lean, ..Default::default() };
     let n: usize = std::env::var("REPS").ok().and_then(|s| s.parse().ok()).unwrap_or(5);
     let t = Instant::now();
     let mut stats = None;
@@ -86,5 +89,15 @@ pub fn micro(model: &Model, road: &RoadInput) {
         acc += dy[9];
     }
     let tr = t.elapsed().as_secs_f64() / n as f64;
+    let mut out = [0.0; 32];
+    let qdd = [0.1; 8];
+    let t = Instant::now();
+    for k in 0..n {
+        y[0] = k as f64 * 1e-9;
+        model.outputs_with(0.5, std::hint::black_box(&y), &qdd, road, None, &mut out).unwrap();
+        std::hint::black_box(&mut out);
+        acc += out[9];
+    }
+    println!("outputs_with {:.0} ns", t.elapsed().as_secs_f64() / n as f64 * 1e9);
     println!("kinematics {:.0} ns, full rhs {:.0} ns ({acc:.3e})", tk * 1e9, tr * 1e9);
 }

@@ -12,6 +12,7 @@ pub mod kinematics;
 pub mod linalg;
 pub mod mass;
 pub mod model;
+pub mod outputs;
 pub mod road;
 pub mod simulate;
 pub mod solver;

@@ -33,15 +33,7 @@ pub const STATE_NAMES: [&str; NY] = [
     "front_tyre_longitudinal_deflection", "rear_tyre_longitudinal_deflection", "strut_bristle_deflection",
 ];
 
-pub const CHANNELS: [&str; 32] = [
-    "seat_acc_z", "cabin_floor_acc_z", "cabin_acc_z", "cabin_acc_pitch", "chassis_acc_x", "chassis_acc_z",
-    "chassis_acc_pitch", "implement_acc_z", "implement_acc_pitch", "front_tyre_load", "rear_tyre_load",
-    "front_tyre_dynamic_load", "rear_tyre_dynamic_load", "front_tyre_longitudinal_force",
-    "rear_tyre_longitudinal_force", "strut_deflection", "strut_velocity", "strut_force", "strut_hydraulic_force",
-    "strut_friction_force", "accumulator_a_pressure", "accumulator_b_pressure", "accumulator_a_volume",
-    "accumulator_b_volume", "chamber_1_pressure", "chamber_2_pressure", "valve9_flow", "cabin_front_mount_force",
-    "cabin_rear_mount_force", "seat_force", "lift_rod_force", "implement_x_acc",
-];
+pub use crate::outputs::CHANNELS;
 
 /// Static forces of the elements at the equilibrium [N].
 #[derive(Clone, Copy, Debug, Default)]
@@ -107,6 +99,18 @@ pub struct Forces {
     /// switching functions, [`Model::switching`]; the held one when given): where it changes
     /// the forces may jump (a tyre landing, a stop engaging with its damper term) or kink.
     pub regime: u32,
+}
+
+/// Tyre spring and spring-damper forces [N], strut compression [m] and rate [m/s]
+/// ([`Model::contact_and_strut`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ContactStrut {
+    pub spring_f: f64,
+    pub law_f: f64,
+    pub spring_r: f64,
+    pub law_r: f64,
+    pub s: f64,
+    pub sdot: f64,
 }
 
 /// Number of switching functions ([`Model::switching`]).
@@ -215,7 +219,7 @@ impl Model {
     }
 
     #[cold]
-    fn hitch_error(&self, y: &[f64]) -> ModelError {
+    pub(crate) fn hitch_error(&self, y: &[f64]) -> ModelError {
         ModelError {
             message: format!("hitch: the links cannot close at lower-link rotation {:.4} rad", y[QPSI]),
             quantity: "lower_link_angle".into(),
@@ -225,7 +229,7 @@ impl Model {
     /// The kinematics by value (no Result wrapper, so it is built in place); a hitch that cannot
     /// close sets `hitch_failed`.
     #[inline(always)]
-    fn kin(&self, y: &[f64]) -> Kin {
+    pub(crate) fn kin(&self, y: &[f64]) -> Kin {
         let c = &self.cfg;
         let sw = c.sw;
         let q = &y[0..NQ];
@@ -243,13 +247,9 @@ impl Model {
             (hub, fc)
         };
         let rear_contact = chassis.locate(c.p_rear_contact);
-        let cabin = if sw.cabin_suspension {
-            guided_frame(&chassis.guide(c.p_cabin), QZC, QPHIC, c.p_cabin[1], 0.0, q, qd)
-        } else {
-            Frame { o: chassis.point(c.p_cabin), cs: chassis.cs, w: chassis.w, ja: chassis.ja, ga: chassis.ga }
-        };
+        let cabin = self.cabin_frame(&chassis, q, qd);
         let seat_point = cabin.locate(c.p_seat_cabin);
-        let driver = guided_point(&cabin.guide(c.p_seat_cabin), QZD, c.p_cabin[1] + c.p_seat_cabin[1] + c.driver_height, q, qd);
+        let driver = self.driver_point(&cabin, q, qd);
         let mut hitch_failed = false;
         let hitch = if sw.implement {
             let pose: HitchPose = match c.hitch.pose(q[QPSI]) {
@@ -259,10 +259,9 @@ impl Model {
                     c.hitch.pose(0.0).expect("static hitch pose")
                 }
             };
-            let mv = |r: &crate::fourbar::RelPose| chassis.moving(QPSI, qd[QPSI], r.p, r.dp, r.ddp, (r.cth, r.sth), r.dth, r.ddth);
-            let lower = mv(&pose.lower);
-            let upper = mv(&pose.upper);
-            let implement = mv(&pose.implement);
+            let lower = link_frame(&chassis, &pose.lower, qd[QPSI]);
+            let upper = link_frame(&chassis, &pose.upper, qd[QPSI]);
+            let implement = link_frame(&chassis, &pose.implement, qd[QPSI]);
             let e = lower.locate(c.hitch.e_on_lower());
             let f = chassis.locate(c.p_lift_arm);
             Some((lower, upper, implement, e, f))
@@ -287,7 +286,26 @@ impl Model {
         }
     }
 
-    fn design(&self) -> &Kin {
+    /// The cabin frame: suspended (guided horizontally by the chassis, free height and pitch)
+    /// or, without its suspension, the chassis frame moved to the cabin centre of gravity.
+    #[inline(always)]
+    pub(crate) fn cabin_frame(&self, chassis: &Frame, q: &[f64], qd: &[f64]) -> Frame {
+        let c = &self.cfg;
+        if c.sw.cabin_suspension {
+            guided_frame(&chassis.guide(c.p_cabin), QZC, QPHIC, c.p_cabin[1], 0.0, q, qd)
+        } else {
+            Frame { o: chassis.point(c.p_cabin), cs: chassis.cs, w: chassis.w, ja: chassis.ja, ga: chassis.ga }
+        }
+    }
+
+    /// The driver: guided horizontally by the seat base on the cabin floor, free height z_d.
+    #[inline(always)]
+    pub(crate) fn driver_point(&self, cabin: &Frame, q: &[f64], qd: &[f64]) -> Point {
+        let c = &self.cfg;
+        guided_point(&cabin.guide(c.p_seat_cabin), QZD, c.p_cabin[1] + c.p_seat_cabin[1] + c.driver_height, q, qd)
+    }
+
+    pub(crate) fn design(&self) -> &Kin {
         self.design.as_ref().expect("design pose")
     }
 
@@ -458,12 +476,7 @@ impl Model {
         let tyre = |contact: &Loc, design: &Loc, z: (f64, f64), f0: f64, kt: f64, ct: f64, bits: u32| -> (f64, f64, f64) {
             let spring = f0 + kt * (z.0 - (contact.r[1] - design.r[1]));
             let law = spring + ct * (z.1 - contact.v[1]);
-            // held: the law of the regime continued smoothly (unclipped) past its switches
-            let force = match lock {
-                Some(r) => if r & bits == bits { law } else { 0.0 },
-                None => if spring > 0.0 { law.max(0.0) } else { 0.0 },
-            };
-            (force, spring, law)
+            (tyre_force(spring, law, lock, bits), spring, law)
         };
         let (front, spring_f, law_f) = tyre(&k.front_contact, &d.front_contact, road.front.eval(t), self.pre.tyre_front, c.k_tf, c.c_tf, REGIME_FRONT_TYRE | REGIME_FRONT_PUSHING);
         let (rear, spring_r, law_r) = tyre(&k.rear_contact, &d.rear_contact, road.rear.eval(t), self.pre.tyre_rear, c.k_tr, c.c_tr, REGIME_REAR_TYRE | REGIME_REAR_PUSHING);
@@ -528,13 +541,26 @@ impl Model {
     /// rebound stop) [N], positive while they push (where they reach zero the force law
     /// is clipped: a kink in the force). -1 for the elements absent from the configuration.
     pub fn switching(&self, t: f64, y: &[f64], road: &RoadInput, g: &mut [f64]) -> Result<(), ModelError> {
-        // the few points needed, as [`Model::kin`] places them (the chassis frame, the hub
-        // and the contacts; the axle height is z0 + z_e)
+        let chassis = chassis_frame(&y[0..NQ], &y[NQ..2 * NQ], [0.0, 0.0]);
+        let l = self.contact_and_strut(t, y, road, &chassis);
+        self.switch_values(l.spring_f, l.law_f, l.spring_r, l.law_r, l.s, l.sdot, g);
+        if !(g[..NSW].iter().all(|v| v.is_finite())) {
+            return Err(ModelError { message: "non-finite switching function".into(), quantity: "regime".into() });
+        }
+        Ok(())
+    }
+
+    /// The tyre spring and spring-damper forces [N] and the strut compression s [m] and rate
+    /// sdot [m/s] from the few points they need, placed as [`Model::kin`] places them (the hub
+    /// and the contacts on the chassis frame; the axle height is z0 + z_e): the lean
+    /// kinematics of [`Model::switching`] and of the lean outputs. s and sdot are meaningful
+    /// only with the front suspension.
+    #[inline(always)]
+    pub(crate) fn contact_and_strut(&self, t: f64, y: &[f64], road: &RoadInput, chassis: &Frame) -> ContactStrut {
         let c = &self.cfg;
         let d = self.design();
         let q = &y[0..NQ];
         let qd = &y[NQ..2 * NQ];
-        let chassis = chassis_frame(q, qd, [0.0, 0.0]);
         let hub = chassis.locate(c.p_front_hub);
         let axle_z = c.p_front_hub[1] + q[QZE];
         let front_z = if c.sw.front_suspension {
@@ -548,15 +574,14 @@ impl Model {
         let (zr, zr_rate) = road.rear.eval(t);
         let spring_f = self.pre.tyre_front + c.k_tf * (zf - (front_z - d.front_contact.r[1]));
         let spring_r = self.pre.tyre_rear + c.k_tr * (zr - (rear.r[1] - d.rear_contact.r[1]));
-        let law_f = spring_f + c.c_tf * (zf_rate - front_v);
-        let law_r = spring_r + c.c_tr * (zr_rate - rear.v[1]);
-        let s = (axle_z - d.axle.r[1]) - (hub.r[1] - d.strut_top.r[1]);
-        let sdot = qd[QZE] - hub.v[1];
-        self.switch_values(spring_f, law_f, spring_r, law_r, s, sdot, g);
-        if !(g[..NSW].iter().all(|v| v.is_finite())) {
-            return Err(ModelError { message: "non-finite switching function".into(), quantity: "regime".into() });
+        ContactStrut {
+            spring_f,
+            law_f: spring_f + c.c_tf * (zf_rate - front_v),
+            spring_r,
+            law_r: spring_r + c.c_tr * (zr_rate - rear.v[1]),
+            s: (axle_z - d.axle.r[1]) - (hub.r[1] - d.strut_top.r[1]),
+            sdot: qd[QZE] - hub.v[1],
         }
-        Ok(())
     }
 
     /// The switching functions ([`Model::switching`]) from the tyre spring and spring-damper
@@ -677,7 +702,7 @@ impl Model {
     }
 
     #[inline]
-    fn finish(&self, t: f64, y: &[f64], road: &RoadInput, k: &Kin, dy: &mut [f64], lock: Option<u32>) -> Result<Forces, ModelError> {
+    pub(crate) fn finish(&self, t: f64, y: &[f64], road: &RoadInput, k: &Kin, dy: &mut [f64], lock: Option<u32>) -> Result<Forces, ModelError> {
         let f = self.forces_in(t, y, k, road, lock);
         let (m, mut r) = self.assemble(k, &f);
         if !m.solve(&mut r) {
@@ -820,82 +845,6 @@ impl Model {
         Ok(())
     }
 
-    /// Output channels (see [`CHANNELS`]) at time t and state y, with the accelerations of
-    /// the equations of motion.
-    pub fn outputs(&self, t: f64, y: &[f64], road: &RoadInput, out: &mut [f64]) -> Result<(), ModelError> {
-        self.outputs_in(t, y, road, None, out)
-    }
-
-    /// [`Model::outputs`] in the regime `lock` ([`Model::forces_in`]).
-    pub fn outputs_in(&self, t: f64, y: &[f64], road: &RoadInput, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
-        let mut dy = [0.0; NY];
-        let k = self.kin(y);
-        if k.hitch_failed {
-            return Err(self.hitch_error(y));
-        }
-        let f = self.finish(t, y, road, &k, &mut dy, lock)?;
-        self.channels(y, &k, &f, &dy[NQ..2 * NQ], out);
-        Ok(())
-    }
-
-    /// Output channels at time t and state y with the generalised accelerations `qdd` given
-    /// (a run takes them from the derivative of the integrator's dense output, docs/model.md
-    /// section 8): the element forces are evaluated at (t, y) in the regime `lock`
-    /// ([`Model::forces_in`]), the mass matrix is not.
-    pub fn outputs_with(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
-        let k = self.kin(y);
-        if k.hitch_failed {
-            return Err(self.hitch_error(y));
-        }
-        let f = self.forces_in(t, y, &k, road, lock);
-        self.channels(y, &k, &f, qdd, out);
-        Ok(())
-    }
-
-    fn channels(&self, y: &[f64], k: &Kin, f: &Forces, qdd: &[f64], out: &mut [f64]) {
-        let acc = |p: &Point| -> V2 { [p.jx.dot(qdd) + p.g[0], p.jz.dot(qdd) + p.g[1]] };
-        let aacc = |fr: &Frame| -> f64 { fr.ja.dot(qdd) + fr.ga };
-        out[0] = acc(&k.driver)[1];
-        out[1] = k.cabin.acc_at(k.seat_point.arm, qdd)[1];
-        out[2] = acc(&k.cabin.o)[1];
-        out[3] = -aacc(&k.cabin);
-        out[4] = qdd[QX];
-        out[5] = qdd[QZ];
-        out[6] = qdd[QPHI];
-        if let Some((_, _, imp, _, _)) = &k.hitch {
-            let a = acc(&imp.o);
-            out[7] = a[1];
-            out[8] = -aacc(imp);
-            out[31] = a[0];
-        } else {
-            out[7] = 0.0;
-            out[8] = 0.0;
-            out[31] = 0.0;
-        }
-        out[9] = f.tyre_front;
-        out[10] = f.tyre_rear;
-        out[11] = f.tyre_front - self.pre.tyre_front;
-        out[12] = f.tyre_rear - self.pre.tyre_rear;
-        out[13] = f.fx_front;
-        out[14] = f.fx_rear;
-        out[15] = f.s;
-        out[16] = f.sdot;
-        out[17] = f.strut.force;
-        out[18] = f.strut.f_hyd;
-        out[19] = f.strut.f_fric;
-        out[20] = f.strut.p_a;
-        out[21] = f.strut.p_b;
-        out[22] = y[Y_VA];
-        out[23] = y[Y_VB];
-        out[24] = f.strut.p1;
-        out[25] = f.strut.p2;
-        out[26] = f.strut.q_9;
-        out[27] = f.mount_front;
-        out[28] = f.mount_rear;
-        out[29] = f.seat;
-        out[30] = f.lift;
-    }
-
     /// Total mechanical energy [J] relative to the static equilibrium: kinetic, gravity, elastic
     /// (tyres in contact, silent blocks, seat, lift, longitudinal tyre springs, stops) and gas.
     /// Meaningful for a flat road (road elevation 0).
@@ -951,6 +900,25 @@ fn diff(a: &Row, b: &Row) -> Row {
         r[i] = a[i] - b[i];
     }
     r
+}
+
+/// The vertical force of a tyre [N] from its spring force F_0 + k delta and its spring-damper
+/// force `law` [N]: it carries load while the spring force is positive and pushes only; in a
+/// held regime `lock` (bits `bits` set: in contact and pushing) the law is continued smoothly,
+/// unclipped, past its switches ([`Model::forces_in`]).
+#[inline(always)]
+pub(crate) fn tyre_force(spring: f64, law: f64, lock: Option<u32>, bits: u32) -> f64 {
+    match lock {
+        Some(r) => if r & bits == bits { law } else { 0.0 },
+        None => if spring > 0.0 { law.max(0.0) } else { 0.0 },
+    }
+}
+
+/// The frame of a hitch body (lower link, upper link, implement) at its pose relative to the
+/// chassis, moving with the lower-link rotation psi_1 at the rate `psi_rate` [rad/s].
+#[inline(always)]
+pub(crate) fn link_frame(chassis: &Frame, r: &crate::fourbar::RelPose, psi_rate: f64) -> Frame {
+    chassis.moving(QPSI, psi_rate, r.p, r.dp, r.ddp, (r.cth, r.sth), r.dth, r.ddth)
 }
 
 /// The lift rod from its end E on the lower link to the lift-arm point F: the unit vector E -> F

@@ -6,6 +6,7 @@ use rayon::prelude::*;
 
 use crate::kinematics::NQ;
 use crate::model::{Model, ModelError, CHANNELS, NSW, NY, STATE_NAMES, Y_VA, Y_VB, Y_Z};
+use crate::outputs::{lean_suffices, needs_implement, NCH};
 use crate::road::RoadInput;
 use crate::solver::{integrate, Method, OdeSystem, Options, SolveError, Stats};
 
@@ -132,6 +133,23 @@ pub struct RunOptions {
     /// Output sample rate [Hz].
     pub fs: f64,
     pub duration: f64,
+    /// Channels to record, as indices into [`CHANNELS`] in the order wanted; empty: all.
+    pub channels: Vec<usize>,
+    /// Whether to record the states.
+    pub states: bool,
+    /// What the default tolerances are chosen for (when rtol <= 0).
+    pub accuracy: Accuracy,
+}
+
+/// What the default tolerances of a run are chosen for (docs/model.md section 8).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Accuracy {
+    /// Time histories: halving the tolerances moves no channel by more than about 0.8 % of its
+    /// RMS at any sample ([`RTOL_DOPRI5`], [`RTOL_ARK4`]).
+    Histories,
+    /// Run metrics (RMS, VDV, MTVV, crest factor of the channels of a study): each within
+    /// about 0.02 % of a converged run ([`RTOL_DOPRI5_METRICS`], [`RTOL_ARK4_METRICS`]).
+    Metrics,
 }
 
 /// Default relative tolerance of Dopri5 (docs/model.md section 8: with the switches located,
@@ -142,6 +160,11 @@ pub const RTOL_DOPRI5: f64 = 1e-5;
 /// at 7e-7 halving it moves no channel of the 40-s valve-open run by more than 0.8 % of its
 /// RMS, where 1e-6 reached 1.0 % at one fast friction reversal (docs/model.md section 8).
 pub const RTOL_ARK4: f64 = 7e-7;
+/// Default relative tolerance of Dopri5 for run metrics ([`Accuracy::Metrics`]; docs/model.md
+/// section 8).
+pub const RTOL_DOPRI5_METRICS: f64 = 2e-4;
+/// Default relative tolerance of Ark4 for run metrics ([`Accuracy::Metrics`]).
+pub const RTOL_ARK4_METRICS: f64 = 2e-5;
 /// Default absolute tolerance as a fraction of the relative one.
 pub const ATOL_PER_RTOL: f64 = 1.0 / 50.0;
 
@@ -149,21 +172,27 @@ pub const ATOL_PER_RTOL: f64 = 1.0 / 50.0;
 /// method and tolerances chosen per model ([`resolve`]).
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { method: Method::Auto, rtol: 0.0, atol: 0.0, h: 0.0, h_max: 0.02, max_steps: 20_000_000, fs: 500.0, duration: 10.0 }
+        RunOptions { method: Method::Auto, rtol: 0.0, atol: 0.0, h: 0.0, h_max: 0.02, max_steps: 20_000_000, fs: 500.0, duration: 10.0, channels: Vec::new(), states: true, accuracy: Accuracy::Histories }
     }
 }
 
 /// The options a run of `model` uses: `Method::Auto` becomes Ark4 when the model has a stiff
 /// oil transfer through valve 9 ([`Model::transfer_rate`] > 0) and Dopri5 otherwise; a
-/// tolerance <= 0 becomes the method's default ([`RTOL_DOPRI5`], [`RTOL_ARK4`],
-/// atol = rtol [`ATOL_PER_RTOL`]).
+/// tolerance <= 0 becomes the method's default for the accuracy asked ([`RTOL_DOPRI5`],
+/// [`RTOL_ARK4`] for time histories, [`RTOL_DOPRI5_METRICS`], [`RTOL_ARK4_METRICS`] for run
+/// metrics; atol = rtol [`ATOL_PER_RTOL`]).
 pub fn resolve(model: &Model, o: &RunOptions) -> RunOptions {
     let mut r = o.clone();
     if r.method == Method::Auto {
         r.method = if model.transfer_rate() > 0.0 { Method::Ark4 } else { Method::Dopri5 };
     }
     if !(r.rtol > 0.0) {
-        r.rtol = if r.method == Method::Ark4 { RTOL_ARK4 } else { RTOL_DOPRI5 };
+        r.rtol = match (r.method == Method::Ark4, r.accuracy) {
+            (true, Accuracy::Histories) => RTOL_ARK4,
+            (false, Accuracy::Histories) => RTOL_DOPRI5,
+            (true, Accuracy::Metrics) => RTOL_ARK4_METRICS,
+            (false, Accuracy::Metrics) => RTOL_DOPRI5_METRICS,
+        };
     }
     if !(r.atol > 0.0) {
         r.atol = r.rtol * ATOL_PER_RTOL;
@@ -171,12 +200,19 @@ pub fn resolve(model: &Model, o: &RunOptions) -> RunOptions {
     r
 }
 
+/// Outputs collected before they are written to the channel-major result.
+const BLOCK: usize = 32;
+
 /// Result of a run: output times, channels (channel-major), states (state-major), statistics
 /// and the options the run used ([`resolve`]d).
 #[derive(Clone, Debug)]
 pub struct RunResult {
     pub time: Vec<f64>,
+    /// The recorded channels, channel-major, in the order of `channel_index`.
     pub channels: Vec<f64>,
+    /// Indices into [`CHANNELS`] of the recorded channels.
+    pub channel_index: Vec<usize>,
+    /// The states, state-major (empty when not recorded).
     pub states: Vec<f64>,
     pub stats: Stats,
     pub options: RunOptions,
@@ -187,7 +223,8 @@ impl RunResult {
         self.time.len()
     }
     pub fn channel(&self, name: &str) -> Option<&[f64]> {
-        let i = CHANNELS.iter().position(|c| *c == name)?;
+        let c = CHANNELS.iter().position(|c| *c == name)?;
+        let i = self.channel_index.iter().position(|k| *k == c)?;
         let n = self.time.len();
         Some(&self.channels[i * n..(i + 1) * n])
     }
@@ -233,9 +270,14 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
     }
     let n = (o.duration * o.fs + 1e-9).floor() as usize + 1;
     let t_out: Vec<f64> = (0..n).map(|k| k as f64 / o.fs).collect();
-    let nch = CHANNELS.len();
-    let mut channels = vec![0.0; nch * n];
-    let mut states = vec![0.0; NY * n];
+    let sel: Vec<usize> = if o.channels.is_empty() { (0..NCH).collect() } else { o.channels.clone() };
+    if let Some(c) = sel.iter().find(|c| **c >= NCH) {
+        return Err(SolveError { message: format!("channel index {c} out of range (0..{NCH})"), time: 0.0, quantity: "channels".into() });
+    }
+    let nsel = sel.len();
+    let nst = if o.states { NY } else { 0 };
+    let mut channels = vec![0.0; nsel * n];
+    let mut states = vec![0.0; nst * n];
     let sys = Driven::new(model, road);
     let opts = Options {
         method: o.method,
@@ -246,8 +288,27 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
         h_min: 1e-13,
         max_steps: o.max_steps,
     };
+    // the channels of a selection within the lean set need only the lean outputs
+    let lean = lean_suffices(&sel);
+    let implement = needs_implement(&sel);
     let mut k = 0usize;
-    let mut buf = vec![0.0; nch];
+    // outputs are collected sample-major in a block of BLOCK samples and written channel-major
+    // a block at a time (one store per sample into each of the 53 strided streams cost about
+    // as much as the interpolation)
+    let mut block = vec![[0.0; NCH + NY]; BLOCK];
+    let mut in_block = 0usize;
+    let flush = |block: &[[f64; NCH + NY]], m: usize, k0: usize, channels: &mut [f64], states: &mut [f64]| {
+        for (j, c) in sel.iter().enumerate() {
+            for (i, d) in channels[j * n + k0..j * n + k0 + m].iter_mut().enumerate() {
+                *d = block[i][*c];
+            }
+        }
+        for s in 0..nst {
+            for (i, d) in states[s * n + k0..s * n + k0 + m].iter_mut().enumerate() {
+                *d = block[i][NCH + s];
+            }
+        }
+    };
     // The accelerations of an output are the derivative of the dense output of the rates
     // (docs/model.md section 8), unless the forces may have jumped within the step the output
     // falls in: then the equations of motion are evaluated at the output. The outputs of one
@@ -258,25 +319,29 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
             seen = sys.evals();
             switched = sys.take_switched();
         }
+        let (buf, st) = block[in_block].split_at_mut(NCH);
         if switched {
-            model.outputs_in(t, y, road, sys.held(), &mut buf)
+            model.outputs_in(t, y, road, sys.held(), buf)
+        } else if lean {
+            model.outputs_lean(t, y, &yp[NQ..2 * NQ], road, sys.held(), implement, buf)
         } else {
-            model.outputs_with(t, y, &yp[NQ..2 * NQ], road, sys.held(), &mut buf)
+            model.outputs_with(t, y, &yp[NQ..2 * NQ], road, sys.held(), buf)
         }
         .map_err(|e| to_solve(t, e))?;
-        for (c, v) in buf.iter().enumerate() {
-            if !v.is_finite() {
-                return Err(SolveError { message: format!("non-finite output {v}"), time: t, quantity: CHANNELS[c].into() });
-            }
-            channels[c * n + k] = *v;
+        if let Some(c) = sel.iter().find(|c| !buf[**c].is_finite()) {
+            return Err(SolveError { message: format!("non-finite output {}", buf[*c]), time: t, quantity: CHANNELS[*c].into() });
         }
-        for (i, v) in y.iter().enumerate() {
-            states[i * n + k] = *v;
+        st.copy_from_slice(y);
+        in_block += 1;
+        if in_block == BLOCK {
+            flush(&block, BLOCK, k, &mut channels, &mut states);
+            k += BLOCK;
+            in_block = 0;
         }
-        k += 1;
         Ok(())
     })?;
-    Ok(RunResult { time: t_out, channels, states, stats, options: o.clone() })
+    flush(&block, in_block, k, &mut channels, &mut states);
+    Ok(RunResult { time: t_out, channels, channel_index: sel, states, stats, options: o.clone() })
 }
 
 /// Run many models over one road in parallel (rayon); each result independently.

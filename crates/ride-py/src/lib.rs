@@ -15,7 +15,7 @@ use pyo3::types::PyDict;
 use ride_core::config::{Config, Switches};
 use ride_core::model::{Model, CHANNELS, NY, STATE_NAMES};
 use ride_core::road::{RoadInput, Track};
-use ride_core::simulate::{effective_h_max, run_from, run_many, RunOptions, RunResult};
+use ride_core::simulate::{effective_h_max, run_from, run_many, Accuracy, RunOptions, RunResult};
 use ride_core::solver::{Method, SolveError};
 use ride_core::strut;
 
@@ -85,9 +85,26 @@ fn run_options(d: &HashMap<String, f64>, method: &str) -> PyResult<RunOptions> {
             "max_steps" => o.max_steps = *v as usize,
             "fs" => o.fs = *v,
             "duration" => o.duration = *v,
+            // 1: default tolerances chosen for run metrics, 0: for time histories
+            "metrics_accuracy" => o.accuracy = if *v > 0.0 { Accuracy::Metrics } else { Accuracy::Histories },
             _ => return Err(PyValueError::new_err(format!("unknown solver option {k}"))),
         }
     }
+    Ok(o)
+}
+
+/// What a run records: the channels by index into CHANNELS (None: all) and whether the states.
+fn recording(mut o: RunOptions, channels: Option<Vec<usize>>, states: bool) -> PyResult<RunOptions> {
+    if let Some(c) = channels {
+        if c.is_empty() {
+            return Err(PyValueError::new_err("channels: an empty selection records nothing; None records all"));
+        }
+        if let Some(i) = c.iter().find(|i| **i >= CHANNELS.len()) {
+            return Err(PyValueError::new_err(format!("channel index {i} out of range (0..{})", CHANNELS.len())));
+        }
+        o.channels = c;
+    }
+    o.states = states;
     Ok(o)
 }
 
@@ -101,6 +118,7 @@ fn result_dict<'py>(py: Python<'py>, r: RunResult, h_max: f64) -> PyResult<Bound
     let d = PyDict::new(py);
     d.set_item("time", r.time.into_pyarray(py))?;
     d.set_item("channels", r.channels.into_pyarray(py))?;
+    d.set_item("channel_index", r.channel_index)?;
     d.set_item("states", r.states.into_pyarray(py))?;
     let s = PyDict::new(py);
     s.set_item("n_rhs", r.stats.n_rhs)?;
@@ -246,7 +264,8 @@ impl CoreModel {
     }
 
     /// Simulate over the road (GIL released), from `y0` (default: the static equilibrium).
-    #[pyo3(signature = (dt, front, rear, options, method, y0=None))]
+    #[pyo3(signature = (dt, front, rear, options, method, y0=None, channels=None, states=true))]
+    #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
@@ -256,9 +275,11 @@ impl CoreModel {
         options: HashMap<String, f64>,
         method: &str,
         y0: Option<PyReadonlyArray1<f64>>,
+        channels: Option<Vec<usize>>,
+        states: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let r = road(dt, front, rear)?;
-        let o = run_options(&options, method)?;
+        let o = recording(run_options(&options, method)?, channels, states)?;
         let model = &self.model;
         let y0 = match y0 {
             Some(a) => a.as_slice()?.to_vec(),
@@ -272,6 +293,8 @@ impl CoreModel {
 /// Simulate many models over one road in parallel (GIL released). Returns, per model, either a
 /// result dict or a tuple (message, time, quantity) of its solver error.
 #[pyfunction]
+#[pyo3(signature = (models, dt, front, rear, options, method, channels=None, states=true))]
+#[allow(clippy::too_many_arguments)]
 fn simulate_many<'py>(
     py: Python<'py>,
     models: Vec<PyRef<'py, CoreModel>>,
@@ -280,9 +303,11 @@ fn simulate_many<'py>(
     rear: PyReadonlyArray1<f64>,
     options: HashMap<String, f64>,
     method: &str,
+    channels: Option<Vec<usize>>,
+    states: bool,
 ) -> PyResult<Vec<Py<PyAny>>> {
     let r = road(dt, front, rear)?;
-    let o = run_options(&options, method)?;
+    let o = recording(run_options(&options, method)?, channels, states)?;
     let owned: Vec<&Model> = models.iter().map(|m| &m.model).collect();
     let results = py.detach(|| run_many(&owned, &r, &o));
     let mut out = Vec::with_capacity(results.len());

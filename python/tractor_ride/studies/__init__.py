@@ -16,9 +16,15 @@ Linked study names (:data:`LINKED`) set several parameters from one value:
 ``strut.orifice_diameter`` (valves 6 and 8: both orifice areas from a diameter),
 ``strut.accumulator_volume`` and ``strut.accumulator_precharge`` (accumulators A and B),
 ``strut.valve9_diameter``; ``"a+b"`` sets two dotted names to one value.
+
+The runs of a sweep, an optimisation or a sensitivity analysis record only the channels of
+their metrics and, unless ``solver=`` is given, use the tolerances chosen for metrics
+(:func:`study_solver`; docs/model.md section 8). ``cases`` keeps whole responses and the
+default tolerances of :func:`tractor_ride.simulate`.
 """
 
 from .store import Store
+from .executor import study_solver
 from .sweep import LINKED, METRICS, SweepResult, sweep, points, inputs_hash
 from .cases import CasesResult, TABLE2_COLUMNS, cases, paper_table2
 from .presets import PAPER_CONDITIONS, PRESETS, preset
@@ -27,4 +33,5 @@ from .sensitivity import SobolResult, sensitivity
 
 __all__ = ["Store", "LINKED", "METRICS", "SweepResult", "sweep", "points", "inputs_hash",
            "CasesResult", "TABLE2_COLUMNS", "cases", "paper_table2", "PAPER_CONDITIONS",
-           "PRESETS", "preset", "ParetoResult", "optimise", "SobolResult", "sensitivity"]
+           "PRESETS", "preset", "ParetoResult", "optimise", "SobolResult", "sensitivity",
+           "study_solver"]

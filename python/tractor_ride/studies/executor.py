@@ -27,7 +27,7 @@ from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 from dataclasses import dataclass, field
 from typing import Iterator, Sequence
 
-__all__ = ["Task", "Settings", "run_chunk", "LocalExecutor", "DaskExecutor", "get_executor",
+__all__ = ["Task", "Settings", "study_solver", "run_chunk", "LocalExecutor", "DaskExecutor", "get_executor",
            "chunked"]
 
 
@@ -56,12 +56,26 @@ class Task:
 @dataclass(frozen=True)
 class Settings:
     """Run settings shared by all tasks of a study: duration [s] (None: whole road), output
-    sample rate fs [Hz], solver options (``tractor_ride.SolverOptions`` or None)."""
+    sample rate fs [Hz], solver options (``tractor_ride.SolverOptions``; None: the study
+    default, :func:`study_solver`)."""
 
     duration: float | None = None
     fs: float = 500.0
     solver: object = None
     switches: dict = field(default_factory=dict)
+
+    def solver_options(self):
+        """The solver options of the runs: as given, or :func:`study_solver`."""
+        return self.solver if self.solver is not None else study_solver()
+
+
+def study_solver():
+    """Default solver options of a study: the default method with the tolerances chosen for run
+    metrics (``SolverOptions(accuracy="metrics")``: every metric within about 0.02 % of a
+    converged run, docs/model.md section 8). A study stores metrics, not time histories."""
+    from ..model import SolverOptions
+
+    return SolverOptions(accuracy="metrics")
 
 
 def _error_text(exc: BaseException) -> str:
@@ -85,7 +99,7 @@ def run_chunk(tasks: Sequence[Task], road, settings: Settings) -> list[dict]:
     "seconds": float}``. Runs that cannot be set up (ParameterError, ModelError,
     EquilibriumError) or fail in the solver (SolverError) are recorded as errors.
     """
-    from ..model import simulate_many
+    from ..model import METRIC_CHANNELS, channels_of, simulate_many
     from ..params import Params
 
     records: list[dict | None] = [None] * len(tasks)
@@ -106,10 +120,13 @@ def run_chunk(tasks: Sequence[Task], road, settings: Settings) -> list[dict]:
             continue
         t0 = time.perf_counter()
         try:
+            # a run records the channels of its metrics only (the core's lean outputs)
+            present = channels_of(case, **settings.switches)
             results = simulate_many(plist, road, speed, case=case, valve9=None,
                                     duration=settings.duration, fs=settings.fs,
-                                    solver=settings.solver, errors="return",
-                                    **settings.switches)
+                                    solver=settings.solver_options(), errors="return",
+                                    channels=[c for c in METRIC_CHANNELS if c in present],
+                                    states=False, **settings.switches)
         except Exception as exc:  # the whole group failed (e.g. a bad road): record each
             results = [exc] * len(plist)
         results = list(results)

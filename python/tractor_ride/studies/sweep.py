@@ -190,9 +190,7 @@ def road_hash(road) -> str:
 
 
 def _settings_key(settings: Settings) -> dict:
-    from ..model import SolverOptions
-
-    solver = settings.solver or SolverOptions()
+    solver = settings.solver_options()
     return {"duration": None if settings.duration is None else float(settings.duration),
             "fs": float(settings.fs), "solver": asdict(solver),
             "switches": dict(sorted(settings.switches.items()))}

@@ -1,0 +1,178 @@
+//! Output channels: what a run records at its output times, from the state and the generalised
+//! accelerations (docs/model.md section 8, "Outputs").
+//!
+//! [`Model::outputs_with`] evaluates the kinematics and every element force at the state and
+//! takes the accelerations given (the derivative of the integrator's dense output);
+//! [`Model::outputs_in`] evaluates the equations of motion for them. A run that records only
+//! channels of [`LEAN_CHANNELS`] (the accelerations, tyre loads and strut travel the comfort
+//! and load metrics use) takes [`Model::outputs_lean`]: the few points those need, without the
+//! Jacobians of the other bodies and without the strut, mount, seat and lift forces.
+
+use crate::kinematics::*;
+use crate::model::{link_frame, tyre_force, Forces, Kin, Model, ModelError, Y_EF, Y_ER, Y_VA, Y_VB};
+use crate::model::{REGIME_FRONT_PUSHING, REGIME_FRONT_TYRE, REGIME_REAR_PUSHING, REGIME_REAR_TYRE};
+use crate::road::RoadInput;
+use crate::model::NY;
+use crate::vec2::V2;
+
+/// Output channels, SI units (docs/model.md section 8).
+pub const CHANNELS: [&str; 32] = [
+    "seat_acc_z", "cabin_floor_acc_z", "cabin_acc_z", "cabin_acc_pitch", "chassis_acc_x", "chassis_acc_z",
+    "chassis_acc_pitch", "implement_acc_z", "implement_acc_pitch", "front_tyre_load", "rear_tyre_load",
+    "front_tyre_dynamic_load", "rear_tyre_dynamic_load", "front_tyre_longitudinal_force",
+    "rear_tyre_longitudinal_force", "strut_deflection", "strut_velocity", "strut_force", "strut_hydraulic_force",
+    "strut_friction_force", "accumulator_a_pressure", "accumulator_b_pressure", "accumulator_a_volume",
+    "accumulator_b_volume", "chamber_1_pressure", "chamber_2_pressure", "valve9_flow", "cabin_front_mount_force",
+    "cabin_rear_mount_force", "seat_force", "lift_rod_force", "implement_x_acc",
+];
+
+/// Number of output channels.
+pub const NCH: usize = CHANNELS.len();
+
+/// The channels [`Model::outputs_lean`] computes: the accelerations (seat, cabin floor, cabin,
+/// chassis, implement), the vertical and longitudinal tyre forces, the strut travel and rate,
+/// the gas volumes.
+pub const LEAN_CHANNELS: [usize; 20] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 22, 23, 31];
+
+/// Channels of the implement's acceleration (they need the hitch pose).
+const IMPLEMENT_CHANNELS: [usize; 3] = [7, 8, 31];
+
+/// Whether every channel of `sel` (indices into [`CHANNELS`]) is one of [`LEAN_CHANNELS`].
+pub fn lean_suffices(sel: &[usize]) -> bool {
+    sel.iter().all(|c| LEAN_CHANNELS.contains(c))
+}
+
+/// Whether any channel of `sel` needs the hitch pose in [`Model::outputs_lean`].
+pub fn needs_implement(sel: &[usize]) -> bool {
+    sel.iter().any(|c| IMPLEMENT_CHANNELS.contains(c))
+}
+
+impl Model {
+    /// Output channels (see [`CHANNELS`]) at time t and state y, with the accelerations of
+    /// the equations of motion.
+    pub fn outputs(&self, t: f64, y: &[f64], road: &RoadInput, out: &mut [f64]) -> Result<(), ModelError> {
+        self.outputs_in(t, y, road, None, out)
+    }
+
+    /// [`Model::outputs`] in the regime `lock` ([`Model::forces_in`]).
+    pub fn outputs_in(&self, t: f64, y: &[f64], road: &RoadInput, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
+        let mut dy = [0.0; NY];
+        let k = self.kin(y);
+        if k.hitch_failed {
+            return Err(self.hitch_error(y));
+        }
+        let f = self.finish(t, y, road, &k, &mut dy, lock)?;
+        self.channels(y, &k, &f, &dy[NQ..2 * NQ], out);
+        Ok(())
+    }
+
+    /// Output channels at time t and state y with the generalised accelerations `qdd` given
+    /// (a run takes them from the derivative of the integrator's dense output, docs/model.md
+    /// section 8): the element forces are evaluated at (t, y) in the regime `lock`
+    /// ([`Model::forces_in`]), the mass matrix is not.
+    pub fn outputs_with(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
+        let k = self.kin(y);
+        if k.hitch_failed {
+            return Err(self.hitch_error(y));
+        }
+        let f = self.forces_in(t, y, &k, road, lock);
+        self.channels(y, &k, &f, qdd, out);
+        Ok(())
+    }
+
+
+    /// The channels of [`LEAN_CHANNELS`] at (t, y) with the generalised accelerations `qdd`
+    /// given, in the regime `lock`, into `out` (the others are left as they are): the same
+    /// values as [`Model::outputs_with`] (`lean_outputs_are_the_full_outputs`) from the chassis
+    /// and cabin frames, the driver, the tyre contacts and the strut ends
+    /// ([`Model::contact_and_strut`]) and, when `implement` is set, the implement frame (the
+    /// hitch pose; without it the implement channels are left).
+    pub fn outputs_lean(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, implement: bool, out: &mut [f64]) -> Result<(), ModelError> {
+        let c = &self.cfg;
+        let q = &y[0..NQ];
+        let qd = &y[NQ..2 * NQ];
+        let acc = |p: &Point| -> V2 { [p.jx.dot(qdd) + p.g[0], p.jz.dot(qdd) + p.g[1]] };
+        let chassis = chassis_frame(q, qd, [0.0, 0.0]);
+        let cabin = self.cabin_frame(&chassis, q, qd);
+        let driver = self.driver_point(&cabin, q, qd);
+        out[0] = acc(&driver)[1];
+        out[1] = cabin.acc_at(cabin.locate(c.p_seat_cabin).arm, qdd)[1];
+        out[2] = acc(&cabin.o)[1];
+        out[3] = -(cabin.ja.dot(qdd) + cabin.ga);
+        out[4] = qdd[QX];
+        out[5] = qdd[QZ];
+        out[6] = qdd[QPHI];
+        if c.sw.implement && implement {
+            let pose = c.hitch.pose(q[QPSI]).ok_or_else(|| self.hitch_error(y))?;
+            let imp = link_frame(&chassis, &pose.implement, qd[QPSI]);
+            let a = acc(&imp.o);
+            out[7] = a[1];
+            out[8] = -(imp.ja.dot(qdd) + imp.ga);
+            out[31] = a[0];
+        } else if !c.sw.implement {
+            out[7] = 0.0;
+            out[8] = 0.0;
+            out[31] = 0.0;
+        }
+        let l = self.contact_and_strut(t, y, road, &chassis);
+        let front = tyre_force(l.spring_f, l.law_f, lock, REGIME_FRONT_TYRE | REGIME_FRONT_PUSHING);
+        let rear = tyre_force(l.spring_r, l.law_r, lock, REGIME_REAR_TYRE | REGIME_REAR_PUSHING);
+        out[9] = front;
+        out[10] = rear;
+        out[11] = front - self.pre.tyre_front;
+        out[12] = rear - self.pre.tyre_rear;
+        out[13] = -c.kx_f * y[Y_EF];
+        out[14] = -c.kx_r * y[Y_ER];
+        let strut = c.sw.front_suspension;
+        out[15] = if strut { l.s } else { 0.0 };
+        out[16] = if strut { l.sdot } else { 0.0 };
+        out[22] = y[Y_VA];
+        out[23] = y[Y_VB];
+        Ok(())
+    }
+
+    fn channels(&self, y: &[f64], k: &Kin, f: &Forces, qdd: &[f64], out: &mut [f64]) {
+        let acc = |p: &Point| -> V2 { [p.jx.dot(qdd) + p.g[0], p.jz.dot(qdd) + p.g[1]] };
+        let aacc = |fr: &Frame| -> f64 { fr.ja.dot(qdd) + fr.ga };
+        out[0] = acc(&k.driver)[1];
+        out[1] = k.cabin.acc_at(k.seat_point.arm, qdd)[1];
+        out[2] = acc(&k.cabin.o)[1];
+        out[3] = -aacc(&k.cabin);
+        out[4] = qdd[QX];
+        out[5] = qdd[QZ];
+        out[6] = qdd[QPHI];
+        if let Some((_, _, imp, _, _)) = &k.hitch {
+            let a = acc(&imp.o);
+            out[7] = a[1];
+            out[8] = -aacc(imp);
+            out[31] = a[0];
+        } else {
+            out[7] = 0.0;
+            out[8] = 0.0;
+            out[31] = 0.0;
+        }
+        out[9] = f.tyre_front;
+        out[10] = f.tyre_rear;
+        out[11] = f.tyre_front - self.pre.tyre_front;
+        out[12] = f.tyre_rear - self.pre.tyre_rear;
+        out[13] = f.fx_front;
+        out[14] = f.fx_rear;
+        out[15] = f.s;
+        out[16] = f.sdot;
+        out[17] = f.strut.force;
+        out[18] = f.strut.f_hyd;
+        out[19] = f.strut.f_fric;
+        out[20] = f.strut.p_a;
+        out[21] = f.strut.p_b;
+        out[22] = y[Y_VA];
+        out[23] = y[Y_VB];
+        out[24] = f.strut.p1;
+        out[25] = f.strut.p2;
+        out[26] = f.strut.q_9;
+        out[27] = f.mount_front;
+        out[28] = f.mount_rear;
+        out[29] = f.seat;
+        out[30] = f.lift;
+    }
+
+}
