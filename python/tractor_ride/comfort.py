@@ -233,10 +233,14 @@ def rms(x, *, about_mean: bool = False) -> float:
     float
         RMS [unit of x].
     """
-    a = _as_signal(x, "x")
+    return _rms(_as_signal(x, "x"), about_mean)
+
+
+def _rms(a: np.ndarray, about_mean: bool = False) -> float:
+    """:func:`rms` of a checked 1-D float array."""
     if about_mean:
         a = a - a.mean()
-    return float(np.sqrt(np.mean(a * a)))
+    return float(math.sqrt(np.dot(a, a) / a.size))
 
 
 def weighted_rms(signal, fs: float, name: str = "Wk") -> float:
@@ -327,7 +331,8 @@ def vdv(signal, fs: float, name: str | None = "Wk") -> float:
     """
     a = _weighted(signal, fs, name)
     fs = _check_positive(fs, "fs", "Hz")
-    return float((np.sum(a ** 4) / fs) ** 0.25)
+    a2 = a * a
+    return float((np.dot(a2, a2) / fs) ** 0.25)
 
 
 def crest_factor(signal, fs: float, name: str | None = "Wk") -> float:
@@ -620,13 +625,13 @@ def ride_summary(channels: Mapping[str, np.ndarray], fs: float) -> dict[str, flo
     if missing:
         raise ParameterError(f"channels: missing {', '.join(missing)}; required: "
                              f"{', '.join(required)}")
-    out = {f"{c}_rms": rms(_as_signal(channels[c], c), about_mean=True) for c in _TABLE2}
+    out = {f"{c}_rms": _rms(_as_signal(channels[c], c), about_mean=True) for c in _TABLE2}
     seat_w = weight(_as_signal(channels["seat_acc_z"], "seat_acc_z"), fs, "Wk")
     floor_w = weight(_as_signal(channels["cabin_floor_acc_z"], "cabin_floor_acc_z"), fs, "Wk")
-    floor_rms = rms(floor_w)
+    floor_rms = _rms(floor_w)
     if floor_rms == 0.0:
         raise ParameterError("cabin_floor_acc_z: weighted RMS is zero, SEAT is undefined")
-    out["seat_wk_rms"] = rms(seat_w)
+    out["seat_wk_rms"] = _rms(seat_w)
     out["seat"] = out["seat_wk_rms"] / floor_rms
     out["seat_vdv"] = vdv(seat_w, fs, None)
     out["seat_mtvv"] = mtvv(seat_w, fs, None)
@@ -634,5 +639,5 @@ def ride_summary(channels: Mapping[str, np.ndarray], fs: float) -> dict[str, flo
     # optional channels (Figure 12 also shows the cabin and the implement)
     for name in ("strut_deflection", "cabin_acc_z", "implement_acc_z"):
         if name in channels:
-            out[f"{name}_rms"] = rms(_as_signal(channels[name], name), about_mean=True)
+            out[f"{name}_rms"] = _rms(_as_signal(channels[name], name), about_mean=True)
     return out
