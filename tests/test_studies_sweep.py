@@ -155,3 +155,19 @@ def test_metrics_selection():
     assert "seat_wk_rms" in res.table and "seat_vdv" not in res.table
     with pytest.raises(ParameterError, match="allowed"):
         studies.sweep(P, ROAD, 1.21, vary={}, metrics=["comfort"], **SHORT)
+
+
+def test_the_inputs_hash_holds_the_tolerances_a_run_uses():
+    from tractor_ride.studies.executor import Settings
+    from tractor_ride.studies.sweep import _settings_key
+
+    key = lambda solver: _settings_key(Settings(solver=solver))["solver"]  # noqa: E731
+    # the study default and the same options spelled out run alike and hash alike
+    assert key(None) == key(tr.SolverOptions(accuracy="metrics"))
+    assert key(None)["default_rtol"] == {"dopri5": 2e-4, "ark4": 2e-5}
+    # with the tolerances given, the accuracy chooses nothing and is not part of the key
+    assert key(tr.SolverOptions(rtol=1e-5)) == key(tr.SolverOptions(rtol=1e-5, accuracy="metrics"))
+    assert "accuracy" not in key(tr.SolverOptions(rtol=1e-5))
+    # the defaults for histories are other tolerances: another key
+    assert key(tr.SolverOptions())["default_rtol"] == {"dopri5": 1e-5, "ark4": 7e-7}
+    assert key(tr.SolverOptions()) != key(None)

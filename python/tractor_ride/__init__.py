@@ -17,7 +17,7 @@ from .road import Profile, WheelInputs
 from . import road, comfort, spectra, identify
 from .road import Track
 from .response import Response
-from .model import SolverOptions, simulate, simulate_many, switches_for, build, CASES, CHANNELS, METRIC_CHANNELS, channels_of
+from .model import SolverOptions, simulate, simulate_many, switches_for, build, CASES, CHANNELS, METRIC_CHANNELS, metric_channels, channels_of
 from .linear import modes, linearise
 from . import studies, plots, report
 

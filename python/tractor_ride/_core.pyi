@@ -8,6 +8,8 @@ import numpy.typing as npt
 __version__: str
 CHANNELS: list[str]
 STATE_NAMES: list[str]
+LEAN_CHANNELS: list[str]  # the channels of the core's lean outputs
+RTOL_DEFAULTS: dict[str, dict[str, float]]  # {"histories"|"metrics": {"dopri5"|"ark4": rtol}}
 
 class CoreModel:
     """The assembled model in its static equilibrium.
@@ -40,7 +42,8 @@ class CoreModel:
                  states: bool = True) -> dict:
         """Run from y0 (default the equilibrium); RuntimeError(message, time, quantity) on failure.
 
-        method: "auto", "dopri5", "ark4" or "rk4"; options rtol/atol 0 = the method's default.
+        method: "auto", "dopri5", "ark4" or "rk4"; options rtol/atol 0 = the method's default
+        (for time histories, or for run metrics with "metrics_accuracy": 1).
         channels: indices into CHANNELS to record, in that order (None: all; "channel_index" of
         the result); states: whether to record the states ("states" empty otherwise).
         The result's "stats" carry the method and tolerances used."""

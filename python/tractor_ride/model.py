@@ -34,7 +34,7 @@ from .units import to_si
 
 __all__ = [
     "CASES", "VALVE9_PRESETS", "SolverOptions", "switches_for", "build", "simulate", "simulate_many",
-    "CHANNELS", "STATE_NAMES", "METRIC_CHANNELS", "channels_of",
+    "CHANNELS", "STATE_NAMES", "METRIC_CHANNELS", "metric_channels", "channels_of",
 ]
 
 CHANNELS: tuple[str, ...] = tuple(_core.CHANNELS)
@@ -248,6 +248,14 @@ def _road_inputs(road, speed, params: Params, duration) -> WheelInputs:
     return wheel_inputs(road, speed, wheelbase, duration=duration)
 
 
+def metric_channels(case: str | None = "IV", **switches: bool) -> list[str]:
+    """The channels of :data:`METRIC_CHANNELS` a configuration records (case and switches as in
+    :func:`switches_for`): what ``Response.comfort()`` needs there (the strut and implement
+    channels are optional to it)."""
+    present = set(channels_of(case, **switches))
+    return [c for c in METRIC_CHANNELS if c in present]
+
+
 def channels_of(case: str | None = "IV", **switches: bool) -> list[str]:
     """The channels a run of a configuration records (those of switched-off elements dropped).
 
@@ -270,8 +278,9 @@ def _channels_for(sw: Mapping[str, bool]) -> list[str]:
     return [c for c in CHANNELS if c not in skip]
 
 
-#: Channels of the comfort and load metrics (``Response.comfort()``, tractor_ride.comfort.ride_summary):
-#: what a study records. All of them come from the core's lean outputs (docs/model.md section 8).
+#: Channels of the comfort and load metrics (``Response.comfort()``, tractor_ride.comfort.ride_summary)
+#: of case IV: what a study records (:func:`metric_channels` for another configuration). All of
+#: them come from the core's lean outputs (docs/model.md section 8).
 METRIC_CHANNELS: tuple[str, ...] = (
     "seat_acc_z", "cabin_floor_acc_z", "cabin_acc_z", "chassis_acc_x", "chassis_acc_z", "chassis_acc_pitch",
     "implement_acc_z", "front_tyre_dynamic_load", "rear_tyre_dynamic_load", "strut_deflection",
@@ -385,7 +394,8 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     channels : sequence of str, optional
         Channels to record (names of ``CHANNELS``; default all of the configuration). A
         selection within the lean set of the core (accelerations, tyre loads, strut travel:
-        e.g. ``METRIC_CHANNELS``) costs a fraction of the full outputs (docs/model.md section 8).
+        e.g. ``metric_channels(case)``) costs a fraction of the full outputs (docs/model.md
+        section 8; ``res.meta["solver"]["lean_outputs"]``).
     states : bool
         Whether to record the states (default True).
 

@@ -27,7 +27,8 @@ class Response:
         total minus static.
     states : dict of str to numpy.ndarray
         The state vector (displacements from the static equilibrium [m, rad], rates, gas
-        volumes [m^3], longitudinal tyre deflections [m]).
+        volumes [m^3], longitudinal tyre deflections [m]); empty for a run with
+        ``states=False``.
     meta : dict
         Case, switches, speed [m/s], fs [Hz], parameters, static equilibrium, solver statistics.
     """
@@ -46,8 +47,9 @@ class Response:
             return self.channels[name]
         if name in self.states:
             return self.states[name]
+        hint = "" if self.states else " (the states were not recorded: states=False)"
         raise ModelError(
-            f"channel {name!r} is not in this result (case {self.meta.get('case')}); "
+            f"channel {name!r} is not in this result (case {self.meta.get('case')}){hint}; "
             f"available: {', '.join(self.channels)}"
         )
 
@@ -61,6 +63,8 @@ class Response:
         import pandas as pd
 
         data = dict(self.channels)
+        if states and not self.states:
+            raise ModelError("to_dataframe(states=True): the states were not recorded (states=False)")
         if states:
             data.update({f"state:{k}": v for k, v in self.states.items()})
         return pd.DataFrame(data, index=pd.Index(self.time, name="time [s]"))

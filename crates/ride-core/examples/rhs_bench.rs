@@ -38,7 +38,10 @@ fn main() {
     }
     // LEAN=1: the channels of the comfort metrics only, without the states (as a study records)
     let lean = std::env::var("LEAN").is_ok();
-    let channels = if lean { vec![0, 1, 2, 4, 5, 6, 7, 11, 12, 15] } else { Vec::new() };
+    // (tractor_ride.METRIC_CHANNELS)
+    let metric = ["seat_acc_z", "cabin_floor_acc_z", "cabin_acc_z", "chassis_acc_x", "chassis_acc_z", "chassis_acc_pitch", "implement_acc_z", "front_tyre_dynamic_load", "rear_tyre_dynamic_load", "strut_deflection"];
+    let index = |n: &str| ride_core::model::CHANNELS.iter().position(|c| *c == n).expect("channel");
+    let channels = if lean { metric.iter().map(|n| index(n)).collect() } else { Vec::new() };
     let o = RunOptions { rtol, fs, duration: 50.0, channels, states: !lean, ..Default::default() };
     let n: usize = std::env::var("REPS").ok().and_then(|s| s.parse().ok()).unwrap_or(5);
     let t = Instant::now();

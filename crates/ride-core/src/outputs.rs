@@ -80,39 +80,35 @@ impl Model {
         Ok(())
     }
 
-
     /// The channels of [`LEAN_CHANNELS`] at (t, y) with the generalised accelerations `qdd`
     /// given, in the regime `lock`, into `out` (the others are left as they are): the same
     /// values as [`Model::outputs_with`] (`lean_outputs_are_the_full_outputs`) from the chassis
     /// and cabin frames, the driver, the tyre contacts and the strut ends
     /// ([`Model::contact_and_strut`]) and, when `implement` is set, the implement frame (the
-    /// hitch pose; without it the implement channels are left).
+    /// hitch pose; without it the implement channels are NaN, not to be recorded: the hitch
+    /// closure is then checked only where the equations of motion are evaluated, at every
+    /// stage of the integration, not at the outputs).
+    #[allow(clippy::too_many_arguments)]
     pub fn outputs_lean(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, implement: bool, out: &mut [f64]) -> Result<(), ModelError> {
         let c = &self.cfg;
         let q = &y[0..NQ];
         let qd = &y[NQ..2 * NQ];
-        let acc = |p: &Point| -> V2 { [p.jx.dot(qdd) + p.g[0], p.jz.dot(qdd) + p.g[1]] };
         let chassis = chassis_frame(q, qd, [0.0, 0.0]);
         let cabin = self.cabin_frame(&chassis, q, qd);
         let driver = self.driver_point(&cabin, q, qd);
-        out[0] = acc(&driver)[1];
-        out[1] = cabin.acc_at(cabin.locate(c.p_seat_cabin).arm, qdd)[1];
-        out[2] = acc(&cabin.o)[1];
-        out[3] = -(cabin.ja.dot(qdd) + cabin.ga);
-        out[4] = qdd[QX];
-        out[5] = qdd[QZ];
-        out[6] = qdd[QPHI];
+        let seat_arm = cabin.locate(c.p_seat_cabin).arm;
         if c.sw.implement && implement {
             let pose = c.hitch.pose(q[QPSI]).ok_or_else(|| self.hitch_error(y))?;
             let imp = link_frame(&chassis, &pose.implement, qd[QPSI]);
-            let a = acc(&imp.o);
-            out[7] = a[1];
-            out[8] = -(imp.ja.dot(qdd) + imp.ga);
-            out[31] = a[0];
-        } else if !c.sw.implement {
-            out[7] = 0.0;
-            out[8] = 0.0;
-            out[31] = 0.0;
+            accelerations(&driver, &cabin, seat_arm, Some(&imp), qdd, out);
+        } else {
+            // without the implement its channels are zero; not asked for, NaN
+            accelerations(&driver, &cabin, seat_arm, None, qdd, out);
+            if c.sw.implement {
+                for i in IMPLEMENT_CHANNELS {
+                    out[i] = f64::NAN;
+                }
+            }
         }
         let l = self.contact_and_strut(t, y, road, &chassis);
         let front = tyre_force(l.spring_f, l.law_f, lock, REGIME_FRONT_TYRE | REGIME_FRONT_PUSHING);
@@ -132,25 +128,8 @@ impl Model {
     }
 
     fn channels(&self, y: &[f64], k: &Kin, f: &Forces, qdd: &[f64], out: &mut [f64]) {
-        let acc = |p: &Point| -> V2 { [p.jx.dot(qdd) + p.g[0], p.jz.dot(qdd) + p.g[1]] };
-        let aacc = |fr: &Frame| -> f64 { fr.ja.dot(qdd) + fr.ga };
-        out[0] = acc(&k.driver)[1];
-        out[1] = k.cabin.acc_at(k.seat_point.arm, qdd)[1];
-        out[2] = acc(&k.cabin.o)[1];
-        out[3] = -aacc(&k.cabin);
-        out[4] = qdd[QX];
-        out[5] = qdd[QZ];
-        out[6] = qdd[QPHI];
-        if let Some((_, _, imp, _, _)) = &k.hitch {
-            let a = acc(&imp.o);
-            out[7] = a[1];
-            out[8] = -aacc(imp);
-            out[31] = a[0];
-        } else {
-            out[7] = 0.0;
-            out[8] = 0.0;
-            out[31] = 0.0;
-        }
+        let imp = k.hitch.as_ref().map(|(_, _, imp, _, _)| imp);
+        accelerations(&k.driver, &k.cabin, k.seat_point.arm, imp, qdd, out);
         out[9] = f.tyre_front;
         out[10] = f.tyre_rear;
         out[11] = f.tyre_front - self.pre.tyre_front;
@@ -175,4 +154,30 @@ impl Model {
         out[30] = f.lift;
     }
 
+}
+
+/// The acceleration channels (0-8 and 31 of [`CHANNELS`]) for the generalised accelerations
+/// `qdd`: the driver's vertical acceleration (seat), the cabin floor under the seat (lever arm
+/// `seat_arm` from the cabin origin), the cabin, the chassis and, when given, the implement
+/// (zero without it); body accelerations are J qdd + gamma.
+fn accelerations(driver: &Point, cabin: &Frame, seat_arm: V2, implement: Option<&Frame>, qdd: &[f64], out: &mut [f64]) {
+    let acc = |p: &Point| -> V2 { [p.jx.dot(qdd) + p.g[0], p.jz.dot(qdd) + p.g[1]] };
+    let aacc = |fr: &Frame| -> f64 { fr.ja.dot(qdd) + fr.ga };
+    out[0] = acc(driver)[1];
+    out[1] = cabin.acc_at(seat_arm, qdd)[1];
+    out[2] = acc(&cabin.o)[1];
+    out[3] = -aacc(cabin);
+    out[4] = qdd[QX];
+    out[5] = qdd[QZ];
+    out[6] = qdd[QPHI];
+    if let Some(imp) = implement {
+        let a = acc(&imp.o);
+        out[7] = a[1];
+        out[8] = -aacc(imp);
+        out[31] = a[0];
+    } else {
+        out[7] = 0.0;
+        out[8] = 0.0;
+        out[31] = 0.0;
+    }
 }

@@ -212,6 +212,8 @@ pub struct RunResult {
     pub channels: Vec<f64>,
     /// Indices into [`CHANNELS`] of the recorded channels.
     pub channel_index: Vec<usize>,
+    /// Whether the outputs were the lean ones ([`crate::outputs::LEAN_CHANNELS`]).
+    pub lean_outputs: bool,
     /// The states, state-major (empty when not recorded).
     pub states: Vec<f64>,
     pub stats: Stats,
@@ -331,7 +333,9 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
         if let Some(c) = sel.iter().find(|c| !buf[**c].is_finite()) {
             return Err(SolveError { message: format!("non-finite output {}", buf[*c]), time: t, quantity: CHANNELS[*c].into() });
         }
-        st.copy_from_slice(y);
+        if nst > 0 {
+            st.copy_from_slice(y);
+        }
         in_block += 1;
         if in_block == BLOCK {
             flush(&block, BLOCK, k, &mut channels, &mut states);
@@ -341,7 +345,7 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
         Ok(())
     })?;
     flush(&block, in_block, k, &mut channels, &mut states);
-    Ok(RunResult { time: t_out, channels, channel_index: sel, states, stats, options: o.clone() })
+    Ok(RunResult { time: t_out, channels, channel_index: sel, lean_outputs: lean, states, stats, options: o.clone() })
 }
 
 /// Run many models over one road in parallel (rayon); each result independently.

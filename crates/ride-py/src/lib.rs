@@ -15,7 +15,9 @@ use pyo3::types::PyDict;
 use ride_core::config::{Config, Switches};
 use ride_core::model::{Model, CHANNELS, NY, STATE_NAMES};
 use ride_core::road::{RoadInput, Track};
+use ride_core::outputs::LEAN_CHANNELS;
 use ride_core::simulate::{effective_h_max, run_from, run_many, Accuracy, RunOptions, RunResult};
+use ride_core::simulate::{RTOL_ARK4, RTOL_ARK4_METRICS, RTOL_DOPRI5, RTOL_DOPRI5_METRICS};
 use ride_core::solver::{Method, SolveError};
 use ride_core::strut;
 
@@ -93,6 +95,19 @@ fn run_options(d: &HashMap<String, f64>, method: &str) -> PyResult<RunOptions> {
     Ok(o)
 }
 
+/// The default relative tolerances by accuracy and method: {"histories": {"dopri5": ..,
+/// "ark4": ..}, "metrics": {..}}.
+fn rtol_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    for (acc, dopri5, ark4) in [("histories", RTOL_DOPRI5, RTOL_ARK4), ("metrics", RTOL_DOPRI5_METRICS, RTOL_ARK4_METRICS)] {
+        let m = PyDict::new(py);
+        m.set_item("dopri5", dopri5)?;
+        m.set_item("ark4", ark4)?;
+        d.set_item(acc, m)?;
+    }
+    Ok(d)
+}
+
 /// What a run records: the channels by index into CHANNELS (None: all) and whether the states.
 fn recording(mut o: RunOptions, channels: Option<Vec<usize>>, states: bool) -> PyResult<RunOptions> {
     if let Some(c) = channels {
@@ -128,6 +143,7 @@ fn result_dict<'py>(py: Python<'py>, r: RunResult, h_max: f64) -> PyResult<Bound
     s.set_item("h_smallest", r.stats.h_smallest)?;
     s.set_item("h_largest", r.stats.h_largest)?;
     s.set_item("n_switches", r.stats.n_switches)?;
+    s.set_item("lean_outputs", r.lean_outputs)?;
     s.set_item("h_max", h_max)?;
     s.set_item("method", r.options.method.name())?;
     s.set_item("rtol", r.options.rtol)?;
@@ -324,6 +340,8 @@ fn simulate_many<'py>(
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", ride_core::VERSION)?;
     m.add("CHANNELS", CHANNELS.to_vec())?;
+    m.add("LEAN_CHANNELS", LEAN_CHANNELS.iter().map(|i| CHANNELS[*i]).collect::<Vec<_>>())?;
+    m.add("RTOL_DEFAULTS", rtol_defaults(m.py())?)?;
     m.add("STATE_NAMES", STATE_NAMES.to_vec())?;
     m.add_class::<CoreModel>()?;
     m.add_function(wrap_pyfunction!(simulate_many, m)?)?;

@@ -99,7 +99,7 @@ def run_chunk(tasks: Sequence[Task], road, settings: Settings) -> list[dict]:
     "seconds": float}``. Runs that cannot be set up (ParameterError, ModelError,
     EquilibriumError) or fail in the solver (SolverError) are recorded as errors.
     """
-    from ..model import METRIC_CHANNELS, channels_of, simulate_many
+    from ..model import metric_channels, simulate_many
     from ..params import Params
 
     records: list[dict | None] = [None] * len(tasks)
@@ -121,11 +121,10 @@ def run_chunk(tasks: Sequence[Task], road, settings: Settings) -> list[dict]:
         t0 = time.perf_counter()
         try:
             # a run records the channels of its metrics only (the core's lean outputs)
-            present = channels_of(case, **settings.switches)
             results = simulate_many(plist, road, speed, case=case, valve9=None,
                                     duration=settings.duration, fs=settings.fs,
                                     solver=settings.solver_options(), errors="return",
-                                    channels=[c for c in METRIC_CHANNELS if c in present],
+                                    channels=metric_channels(case, **settings.switches),
                                     states=False, **settings.switches)
         except Exception as exc:  # the whole group failed (e.g. a bad road): record each
             results = [exc] * len(plist)

@@ -189,10 +189,24 @@ def road_hash(road) -> str:
     return h.hexdigest()
 
 
+def _solver_key(solver) -> dict:
+    """What of the solver options fixes a run: the options as given and, for a tolerance left
+    to the default, the default tolerances it stands for (so that retuning them recomputes);
+    ``accuracy`` only where it chooses them (rtol None, an adaptive method), so that a run with
+    explicit tolerances keeps its hash."""
+    from .. import _core
+
+    key = asdict(solver)
+    accuracy = key.pop("accuracy")
+    if key["rtol"] is None and key["method"] != "rk4":
+        key["accuracy"] = accuracy
+        key["default_rtol"] = dict(_core.RTOL_DEFAULTS[accuracy])
+    return key
+
+
 def _settings_key(settings: Settings) -> dict:
-    solver = settings.solver_options()
     return {"duration": None if settings.duration is None else float(settings.duration),
-            "fs": float(settings.fs), "solver": asdict(solver),
+            "fs": float(settings.fs), "solver": _solver_key(settings.solver_options()),
             "switches": dict(sorted(settings.switches.items()))}
 
 
@@ -474,8 +488,11 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
         Local executor: chunks in flight (default 2); each chunk runs in parallel in the core.
     progress : callable(done, total), optional
         Called with the number of distinct runs finished (stored ones included) and in all.
-    duration, fs, solver, **switches
+    duration, fs, **switches
         As for :func:`tractor_ride.simulate`.
+    solver : SolverOptions, optional
+        Default :func:`study_solver`: the tolerances chosen for run metrics. Every run records
+        the channels of its metrics (:func:`tractor_ride.metric_channels`), without states.
     chunk : int, optional
         Runs per batch (default by executor and size); the unit of commit.
     study : str, optional
