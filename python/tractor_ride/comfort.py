@@ -240,7 +240,8 @@ def _rms(a: np.ndarray, about_mean: bool = False) -> float:
     """:func:`rms` of a checked 1-D float array."""
     if about_mean:
         a = a - a.mean()
-    return float(math.sqrt(np.dot(a, a) / a.size))
+    # (an elementwise sum, not np.dot: BLAS would start its threads for it, beside the core's)
+    return float(math.sqrt(np.sum(a * a) / a.size))
 
 
 def weighted_rms(signal, fs: float, name: str = "Wk") -> float:
@@ -332,7 +333,7 @@ def vdv(signal, fs: float, name: str | None = "Wk") -> float:
     a = _weighted(signal, fs, name)
     fs = _check_positive(fs, "fs", "Hz")
     a2 = a * a
-    return float((np.dot(a2, a2) / fs) ** 0.25)
+    return float((np.sum(a2 * a2) / fs) ** 0.25)
 
 
 def crest_factor(signal, fs: float, name: str | None = "Wk") -> float:
