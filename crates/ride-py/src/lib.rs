@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use ride_core::config::{Config, Switches};
-use ride_core::model::{Model, CHANNELS, NY, STATE_NAMES};
+use ride_core::model::{Model, ModelError, CHANNELS, NY, STATE_NAMES};
 use ride_core::road::{RoadInput, Track};
 use ride_core::outputs::LEAN_CHANNELS;
 use ride_core::simulate::{effective_h_max, run_from, run_many, Accuracy, RunOptions, RunResult};
@@ -108,6 +108,21 @@ fn rtol_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     Ok(d)
 }
 
+/// `n` values of the model at time `t` [s] and state `y` over the road (dt, front, rear), filled
+/// by `f` (the common part of `CoreModel.rhs`, `.switching` and `.outputs`); a model error
+/// becomes RuntimeError(message, t, quantity).
+#[allow(clippy::too_many_arguments)]
+fn evaluate_at<'py, F>(py: Python<'py>, t: f64, y: &PyReadonlyArray1<f64>, dt: f64, front: PyReadonlyArray1<f64>, rear: PyReadonlyArray1<f64>, n: usize, f: F) -> PyResult<Bound<'py, PyArray1<f64>>>
+where
+    F: FnOnce(&[f64], &RoadInput, &mut [f64]) -> Result<(), ModelError>,
+{
+    let y = state(y)?;
+    let r = road(dt, front, rear)?;
+    let mut out = vec![0.0; n];
+    f(&y, &r, &mut out).map_err(|e| PyRuntimeError::new_err((e.message, t, e.quantity)))?;
+    Ok(out.into_pyarray(py))
+}
+
 /// What a run records: the channels by index into CHANNELS (None: all) and whether the states.
 fn recording(mut o: RunOptions, channels: Option<Vec<usize>>, states: bool) -> PyResult<RunOptions> {
     if let Some(c) = channels {
@@ -194,11 +209,7 @@ impl CoreModel {
         front: PyReadonlyArray1<f64>,
         rear: PyReadonlyArray1<f64>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let y = state(&y)?;
-        let r = road(dt, front, rear)?;
-        let mut dy = vec![0.0; NY];
-        self.model.derivatives(t, &y, &r, &mut dy).map_err(|e| PyRuntimeError::new_err((e.message, t, e.quantity)))?;
-        Ok(dy.into_pyarray(py))
+        evaluate_at(py, t, &y, dt, front, rear, NY, |y, r, dy| self.model.derivatives(t, y, r, dy).map(|_| ()))
     }
 
     /// The switching functions at (t, y) (`Model::switching`; NSW values, regime bit i set
@@ -212,11 +223,7 @@ impl CoreModel {
         front: PyReadonlyArray1<f64>,
         rear: PyReadonlyArray1<f64>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let y = state(&y)?;
-        let r = road(dt, front, rear)?;
-        let mut g = vec![0.0; ride_core::model::NSW];
-        self.model.switching(t, &y, &r, &mut g).map_err(|e| PyRuntimeError::new_err((e.message, t, e.quantity)))?;
-        Ok(g.into_pyarray(py))
+        evaluate_at(py, t, &y, dt, front, rear, ride_core::model::NSW, |y, r, g| self.model.switching(t, y, r, g))
     }
 
     /// Output channels at (t, y).
@@ -229,11 +236,7 @@ impl CoreModel {
         front: PyReadonlyArray1<f64>,
         rear: PyReadonlyArray1<f64>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let y = state(&y)?;
-        let r = road(dt, front, rear)?;
-        let mut out = vec![0.0; CHANNELS.len()];
-        self.model.outputs(t, &y, &r, &mut out).map_err(|e| PyRuntimeError::new_err((e.message, t, e.quantity)))?;
-        Ok(out.into_pyarray(py))
+        evaluate_at(py, t, &y, dt, front, rear, CHANNELS.len(), |y, r, out| self.model.outputs(t, y, r, out))
     }
 
     /// Total energy [J] relative to the static equilibrium (flat road).
