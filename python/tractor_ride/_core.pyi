@@ -10,6 +10,7 @@ CHANNELS: list[str]
 STATE_NAMES: list[str]
 LEAN_CHANNELS: list[str]  # the channels of the core's lean outputs
 RTOL_DEFAULTS: dict[str, dict[str, float]]  # {"histories"|"metrics": {"dopri5"|"ark4": rtol}}
+AXLE_TOL_DEFAULTS: dict[str, dict[str, float]]  # the same for the axle-rate tolerance factor
 
 class CoreModel:
     """The assembled model in its static equilibrium.

@@ -103,6 +103,13 @@ class SolverOptions:
         time histories, as above; ``"metrics"`` run metrics (RMS, VDV, MTVV, crest factor of
         ``Response.comfort()``): rtol 2e-4 for ``"dopri5"``, 2e-5 for ``"ark4"``, each metric
         within about 0.02 % of a converged run (docs/model.md, section 8); the studies' default.
+    axle_tol_factor : float, optional
+        Factor on the tolerance of the axle rate [-] (docs/model.md, section 8, "The axle
+        rate"): the strut and the tyre damp the axle within milliseconds, so its local errors
+        fade before they reach the other states. Default: with the default tolerances (rtol
+        None) the method's for the accuracy asked (``_core.AXLE_TOL_DEFAULTS``: 10 for
+        ``"dopri5"`` and 3 for ``"ark4"`` for time histories, 3 and 10 for metrics), with
+        tolerances given 1. The factor a run used is in ``res.meta["solver"]``.
     """
 
     method: str = "auto"
@@ -112,6 +119,7 @@ class SolverOptions:
     h_max: float = 0.02
     max_steps: int = 20_000_000
     accuracy: str = "histories"
+    axle_tol_factor: float | None = None
 
     def __post_init__(self):
         if self.method not in ("auto", "dopri5", "ark4", "rk4"):
@@ -120,6 +128,9 @@ class SolverOptions:
             v = getattr(self, name)
             if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v) and 0 < v < 1):
                 raise ParameterError(f"solver {name} = {v!r}: allowed (0, 1) or None (the method's default)")
+        f = self.axle_tol_factor
+        if f is not None and not (isinstance(f, (int, float)) and math.isfinite(f) and 0 < f <= 1e6):
+            raise ParameterError(f"solver axle_tol_factor = {f!r}: allowed (0, 1e6] or None (the default)")
         if self.accuracy not in ("histories", "metrics"):
             raise ParameterError(f"solver accuracy = {self.accuracy!r}: allowed 'histories', 'metrics'")
         if self.method == "rk4" and not self.h > 0:
@@ -131,7 +142,8 @@ class SolverOptions:
         # 0 = the method's default, resolved in the core per model
         return {"rtol": self.rtol or 0.0, "atol": self.atol or 0.0, "h": self.h, "h_max": self.h_max,
                 "max_steps": float(self.max_steps), "fs": fs, "duration": duration,
-                "metrics_accuracy": float(self.accuracy == "metrics")}
+                "metrics_accuracy": float(self.accuracy == "metrics"),
+                "axle_tol_factor": float(self.axle_tol_factor or 0.0)}
 
 
 def switches_for(case: str | None = "IV", **overrides: bool) -> dict[str, bool]:

@@ -1,7 +1,7 @@
 //! Profiling aid: `cargo run --release --example rhs_bench -- PARAMS FRONT REAR DT CASE [RTOL FS]`
 //! (RTOL 0 or absent: the default solver of the model, as `tr.simulate` resolves it)
 //! (params as `name value` lines, e.g. from `tr.default_params().items()`; road samples one per
-//! line). Prints the time per run and per right-hand side evaluation; `REPS=n` repeats, `MICRO=1`
+//! line). Env: `LEAN=1`, `METRICS=1`, `AXLE=f` (below). Prints the time per run and per right-hand side evaluation; `REPS=n` repeats, `MICRO=1`
 //! times the right-hand side alone. For perf and callgrind; the figures that count are printed by
 //! benchmarks/simulate.py.
 use std::collections::HashMap;
@@ -42,7 +42,11 @@ fn main() {
     let metric = ["seat_acc_z", "cabin_floor_acc_z", "cabin_acc_z", "chassis_acc_x", "chassis_acc_z", "chassis_acc_pitch", "implement_acc_z", "front_tyre_dynamic_load", "rear_tyre_dynamic_load", "strut_deflection"];
     let index = |n: &str| ride_core::model::CHANNELS.iter().position(|c| *c == n).expect("channel");
     let channels = if lean { metric.iter().map(|n| index(n)).collect() } else { Vec::new() };
-    let o = RunOptions { rtol, fs, duration: 50.0, channels, states: !lean, ..Default::default() };
+    // METRICS=1: the default tolerances for run metrics (with RTOL 0); AXLE=f: the axle-rate
+    // tolerance factor (default: as resolved)
+    let accuracy = if std::env::var("METRICS").is_ok() { ride_core::simulate::Accuracy::Metrics } else { ride_core::simulate::Accuracy::Histories };
+    let axle_tol_factor = std::env::var("AXLE").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
+    let o = RunOptions { rtol, fs, duration: 50.0, channels, states: !lean, accuracy, axle_tol_factor, ..Default::default() };
     let n: usize = std::env::var("REPS").ok().and_then(|s| s.parse().ok()).unwrap_or(5);
     let t = Instant::now();
     let mut stats = None;
@@ -102,5 +106,13 @@ pub fn micro(model: &Model, road: &RoadInput) {
         acc += out[9];
     }
     println!("outputs_with {:.0} ns", t.elapsed().as_secs_f64() / n as f64 * 1e9);
+    let t = Instant::now();
+    for k in 0..n {
+        y[0] = k as f64 * 1e-9;
+        model.outputs_all(0.5, std::hint::black_box(&y), &qdd, road, None, &mut out).unwrap();
+        std::hint::black_box(&mut out);
+        acc += out[9];
+    }
+    println!("outputs_all {:.0} ns", t.elapsed().as_secs_f64() / n as f64 * 1e9);
     println!("kinematics {:.0} ns, full rhs {:.0} ns ({acc:.3e})", tk * 1e9, tr * 1e9);
 }

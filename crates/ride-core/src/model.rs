@@ -484,34 +484,14 @@ impl Model {
         f.tyre_rear = rear;
         f.fx_front = -c.kx_f * y[Y_EF];
         f.fx_rear = -c.kx_r * y[Y_ER];
-        // a vertical spring-damper between a lower and an upper end, given as (position,
-        // velocity) now and the positions at the design pose
-        let spring = |lo: (V2, V2), hi: (V2, V2), lo0: V2, hi0: V2, f0: f64, ks: f64, cs: f64| -> f64 {
-            let s = (lo.0[1] - lo0[1]) - (hi.0[1] - hi0[1]);
-            let sd = lo.1[1] - hi.1[1];
-            f0 + ks * s + cs * sd
-        };
         if sw.cabin_suspension {
-            let rv = |l: &Loc| (l.r, l.v);
-            f.mount_front = spring(rv(&k.mount_f_lo), rv(&k.mount_f_hi), d.mount_f_lo.r, d.mount_f_hi.r, self.pre.mount_front, c.k_mf, c.c_mf);
-            f.mount_rear = spring(rv(&k.mount_r_lo), rv(&k.mount_r_hi), d.mount_r_lo.r, d.mount_r_hi.r, self.pre.mount_rear, c.k_mr, c.c_mr);
+            (f.mount_front, f.mount_rear) = self.mount_forces(&k.mount_f_lo, &k.mount_f_hi, &k.mount_r_lo, &k.mount_r_hi);
         }
-        f.seat = spring((k.seat_point.r, k.seat_point.v), (k.driver.r, k.driver.v), d.seat_point.r, d.driver.r, self.pre.seat, c.k_d, c.c_d);
+        f.seat = self.seat_force(&k.seat_point, (k.driver.r, k.driver.v));
         if sw.front_suspension {
             f.s = (k.axle.r[1] - d.axle.r[1]) - (k.strut_top.r[1] - d.strut_top.r[1]);
             f.sdot = k.axle.v[1] - k.strut_top.v[1];
-            let (bump, rebound) = (REGIME_STOP_COMPRESSION | REGIME_BUMP_PUSHING, REGIME_STOP_EXTENSION | REGIME_REBOUND_PUSHING);
-            let stop = match lock {
-                Some(r) if r & bump == bump => Stop::Bump,
-                Some(r) if r & rebound == rebound => Stop::Rebound,
-                Some(_) => Stop::Free,
-                None => stop_at(&c.strut, f.s),
-            };
-            let dir = match lock {
-                Some(r) => if r & REGIME_COMPRESSING != 0 { 1.0 } else { -1.0 },
-                None => direction(f.sdot),
-            };
-            f.strut = strut_eval(&c.strut, f.s, f.sdot, y[Y_VA], y[Y_VB], y[Y_Z], stop, dir, lock.is_some());
+            f.strut = self.strut_in(f.s, f.sdot, y, lock);
         }
         f.regime = match lock {
             Some(r) => r,
@@ -521,14 +501,66 @@ impl Model {
                 regime_of(&g)
             }
         };
-        if let (Some((_, _, _, e, fp)), Some((_, _, _, e0, f0p))) = (&k.hitch, &d.hitch) {
-            let (dir, l) = lift_rod(e, fp);
-            let l0 = lift_rod(e0, f0p).1;
-            let rate = dot(dir, sub(fp.v, e.v));
-            f.lift = self.pre.lift + c.k_l * (l - l0) + c.c_l * rate;
-            f.lift_dir = dir;
+        if let Some((_, _, _, e, fp)) = &k.hitch {
+            (f.lift, f.lift_dir) = self.lift_force(e, fp);
         }
         f
+    }
+
+    /// Forces of the front and rear silent blocks [N] from their ends on the chassis (lo) and
+    /// the cabin (hi): vertical spring-dampers about their preloads (docs/model.md section 3).
+    #[inline(always)]
+    pub(crate) fn mount_forces(&self, f_lo: &Loc, f_hi: &Loc, r_lo: &Loc, r_hi: &Loc) -> (f64, f64) {
+        let c = &self.cfg;
+        let d = self.design();
+        (
+            vertical_spring((f_lo.r, f_lo.v), (f_hi.r, f_hi.v), d.mount_f_lo.r, d.mount_f_hi.r, self.pre.mount_front, c.k_mf, c.c_mf),
+            vertical_spring((r_lo.r, r_lo.v), (r_hi.r, r_hi.v), d.mount_r_lo.r, d.mount_r_hi.r, self.pre.mount_rear, c.k_mr, c.c_mr),
+        )
+    }
+
+    /// Seat force [N] between the seat base on the cabin floor and the driver (position,
+    /// velocity).
+    #[inline(always)]
+    pub(crate) fn seat_force(&self, seat: &Loc, driver: (V2, V2)) -> f64 {
+        let c = &self.cfg;
+        let d = self.design();
+        vertical_spring((seat.r, seat.v), driver, d.seat_point.r, d.driver.r, self.pre.seat, c.k_d, c.c_d)
+    }
+
+    /// The strut at compression s [m] and rate sdot [m/s] with the gas volumes and the bristle
+    /// of y, in the regime `lock` when given (the stop and the direction of the LuGre law held),
+    /// else in the state's ([`Model::forces_in`]).
+    #[inline(always)]
+    pub(crate) fn strut_in(&self, s: f64, sdot: f64, y: &[f64], lock: Option<u32>) -> StrutState {
+        let c = &self.cfg;
+        let (bump, rebound) = (REGIME_STOP_COMPRESSION | REGIME_BUMP_PUSHING, REGIME_STOP_EXTENSION | REGIME_REBOUND_PUSHING);
+        let stop = match lock {
+            Some(r) if r & bump == bump => Stop::Bump,
+            Some(r) if r & rebound == rebound => Stop::Rebound,
+            Some(_) => Stop::Free,
+            None => stop_at(&c.strut, s),
+        };
+        let dir = match lock {
+            Some(r) => if r & REGIME_COMPRESSING != 0 { 1.0 } else { -1.0 },
+            None => direction(sdot),
+        };
+        strut_eval(&c.strut, s, sdot, y[Y_VA], y[Y_VB], y[Y_Z], stop, dir, lock.is_some())
+    }
+
+    /// Lift-rod tension [N] and its direction on E (unit vector E -> F) from the rod's end E on
+    /// the lower link and F on the lift arm.
+    #[inline(always)]
+    pub(crate) fn lift_force(&self, e: &Loc, fp: &Loc) -> (f64, V2) {
+        let c = &self.cfg;
+        let (e0, f0p) = match &self.design().hitch {
+            Some((_, _, _, e0, f0p)) => (e0, f0p),
+            None => return (0.0, [0.0, 0.0]),
+        };
+        let (dir, l) = lift_rod(e, fp);
+        let l0 = lift_rod(e0, f0p).1;
+        let rate = dot(dir, sub(fp.v, e.v));
+        (self.pre.lift + c.k_l * (l - l0) + c.c_l * rate, dir)
     }
 
     /// Switching functions at (t, y) into `g` ([`NSW`] values, continuous in the state; the
@@ -625,16 +657,16 @@ impl Model {
         let mut r = [0.0; NQ];
         r[QZ] = -c.m_b * c.g;
         // the rows of a body have the structure of docs/model.md section 5 (TreeMass::add_x)
-        self.for_each_carried_body(k, |p, ang, mass, inertia| {
-            m.add_x(mass, &p.jx);
-            m.add_z(mass, &p.jz);
-            p.jx.add_to(-mass * p.g[0], &mut r);
-            p.jz.add_to(-mass * (p.g[1] + c.g), &mut r);
-            if let Some((ja, ga)) = ang {
-                m.add_angle(inertia, ja);
-                ja.add_to(-inertia * ga, &mut r);
-            }
-        });
+        // (the bodies of for_each_carried_body, written out: the closure was not inlined)
+        let g = c.g;
+        add_body(&mut m, &mut r, g, &k.axle, None, c.m_e, 0.0);
+        add_body(&mut m, &mut r, g, &k.cabin.o, Some((&k.cabin.ja, k.cabin.ga)), c.m_c, c.i_c);
+        add_body(&mut m, &mut r, g, &k.driver, None, c.m_d, 0.0);
+        if let Some((lower, upper, implement, _, _)) = &k.hitch {
+            add_body(&mut m, &mut r, g, &lower.o, Some((&lower.ja, lower.ga)), c.m_1, c.i_1);
+            add_body(&mut m, &mut r, g, &upper.o, Some((&upper.ja, upper.ga)), c.m_2, c.i_2);
+            add_body(&mut m, &mut r, g, &implement.o, Some((&implement.ja, implement.ga)), c.m_a, c.i_a);
+        }
         // forces at located points collect on the chassis, cabin and lower-link wrenches
         let mut on_chassis = Wrench::default();
         let mut on_cabin = Wrench::default();
@@ -919,6 +951,31 @@ pub(crate) fn tyre_force(spring: f64, law: f64, lock: Option<u32>, bits: u32) ->
 #[inline(always)]
 pub(crate) fn link_frame(chassis: &Frame, r: &crate::fourbar::RelPose, psi_rate: f64) -> Frame {
     chassis.moving(QPSI, psi_rate, r.p, r.dp, r.ddp, (r.cth, r.sth), r.dth, r.ddth)
+}
+
+/// Add a body (origin point `p`, angular row and convective angular acceleration `ang` when it
+/// has inertia, mass, inertia) to the mass matrix and its convective and gravity terms (g the
+/// gravitational acceleration) to the generalised forces r ([`Model::assemble`]).
+#[inline(always)]
+fn add_body(m: &mut TreeMass, r: &mut [f64; NQ], g: f64, p: &Point, ang: Option<(&TRow, f64)>, mass: f64, inertia: f64) {
+    m.add_x(mass, &p.jx);
+    m.add_z(mass, &p.jz);
+    p.jx.add_to(-mass * p.g[0], r);
+    p.jz.add_to(-mass * (p.g[1] + g), r);
+    if let Some((ja, ga)) = ang {
+        m.add_angle(inertia, ja);
+        ja.add_to(-inertia * ga, r);
+    }
+}
+
+/// Force [N] of a vertical spring-damper (stiffness ks [N/m], damping cs [N s/m], preload f0
+/// [N]) between a lower and an upper end given as (position, velocity), with the positions at
+/// the design pose lo0, hi0: positive when it pushes the ends apart.
+#[inline(always)]
+fn vertical_spring(lo: (V2, V2), hi: (V2, V2), lo0: V2, hi0: V2, f0: f64, ks: f64, cs: f64) -> f64 {
+    let s = (lo.0[1] - lo0[1]) - (hi.0[1] - hi0[1]);
+    let sd = lo.1[1] - hi.1[1];
+    f0 + ks * s + cs * sd
 }
 
 /// The lift rod from its end E on the lower link to the lift-arm point F: the unit vector E -> F

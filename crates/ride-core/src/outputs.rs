@@ -6,12 +6,15 @@
 //! [`Model::outputs_in`] evaluates the equations of motion for them. A run that records only
 //! channels of [`LEAN_CHANNELS`] (the accelerations, tyre loads and strut travel the comfort
 //! and load metrics use) takes [`Model::outputs_lean`]: the few points those need, without the
-//! Jacobians of the other bodies and without the strut, mount, seat and lift forces.
+//! Jacobians of the other bodies and without the strut, mount, seat and lift forces; a run
+//! that records others takes [`Model::outputs_all`], the same points and the force elements'
+//! ends. Both give the values of [`Model::outputs_with`] bit for bit (the tests below).
 
 use crate::kinematics::*;
 use crate::model::{link_frame, tyre_force, Forces, Kin, Model, ModelError, Y_EF, Y_ER, Y_VA, Y_VB};
 use crate::model::{REGIME_FRONT_PUSHING, REGIME_FRONT_TYRE, REGIME_REAR_PUSHING, REGIME_REAR_TYRE};
 use crate::road::RoadInput;
+use crate::strut::StrutState;
 use crate::model::NY;
 use crate::vec2::V2;
 
@@ -82,28 +85,43 @@ impl Model {
 
     /// The channels of [`LEAN_CHANNELS`] at (t, y) with the generalised accelerations `qdd`
     /// given, in the regime `lock`, into `out` (the others are left as they are): the same
-    /// values as [`Model::outputs_with`] (`lean_outputs_are_the_full_outputs`) from the chassis
-    /// and cabin frames, the driver, the tyre contacts and the strut ends
+    /// values as [`Model::outputs_with`] (`lean_and_pointwise_outputs_are_the_full_outputs`)
+    /// from the chassis and cabin frames, the driver, the tyre contacts and the strut ends
     /// ([`Model::contact_and_strut`]) and, when `implement` is set, the implement frame (the
     /// hitch pose; without it the implement channels are NaN, not to be recorded: the hitch
     /// closure is then checked only where the equations of motion are evaluated, at every
     /// stage of the integration, not at the outputs).
     #[allow(clippy::too_many_arguments)]
     pub fn outputs_lean(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, implement: bool, out: &mut [f64]) -> Result<(), ModelError> {
+        self.outputs_pointwise(t, y, qdd, road, lock, implement, false, out)
+    }
+
+    /// Every channel at (t, y) with the generalised accelerations `qdd` given, in the regime
+    /// `lock`: the values of [`Model::outputs_with`], bit for bit, from the points the
+    /// channels need (those of [`Model::outputs_lean`], the hitch pose, the silent-block ends,
+    /// the seat base and the lift-rod ends) without the Jacobians of the bodies whose
+    /// accelerations are not recorded (about 40 % less work than the full kinematics).
+    pub fn outputs_all(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
+        self.outputs_pointwise(t, y, qdd, road, lock, true, true, out)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn outputs_pointwise(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, implement: bool, all: bool, out: &mut [f64]) -> Result<(), ModelError> {
         let c = &self.cfg;
         let q = &y[0..NQ];
         let qd = &y[NQ..2 * NQ];
         let chassis = chassis_frame(q, qd, [0.0, 0.0]);
         let cabin = self.cabin_frame(&chassis, q, qd);
         let driver = self.driver_point(&cabin, q, qd);
-        let seat_arm = cabin.locate(c.p_seat_cabin).arm;
-        if c.sw.implement && implement {
-            let pose = c.hitch.pose(q[QPSI]).ok_or_else(|| self.hitch_error(y))?;
+        let seat = cabin.locate(c.p_seat_cabin);
+        let pose = if c.sw.implement && implement { Some(c.hitch.pose(q[QPSI]).ok_or_else(|| self.hitch_error(y))?) } else { None };
+        if let Some(pose) = &pose {
             let imp = link_frame(&chassis, &pose.implement, qd[QPSI]);
-            accelerations(&driver, &cabin, seat_arm, Some(&imp), qdd, out);
+            accelerations(&driver, &cabin, seat.arm, Some(&imp), qdd, out);
         } else {
             // without the implement its channels are zero; not asked for, NaN
-            accelerations(&driver, &cabin, seat_arm, None, qdd, out);
+            accelerations(&driver, &cabin, seat.arm, None, qdd, out);
             if c.sw.implement {
                 for i in IMPLEMENT_CHANNELS {
                     out[i] = f64::NAN;
@@ -124,6 +142,26 @@ impl Model {
         out[16] = if strut { l.sdot } else { 0.0 };
         out[22] = y[Y_VA];
         out[23] = y[Y_VB];
+        if !all {
+            return Ok(());
+        }
+        let st = if strut { self.strut_in(l.s, l.sdot, y, lock) } else { StrutState::default() };
+        strut_channels(&st, out);
+        (out[27], out[28]) = if c.sw.cabin_suspension {
+            let lo = |p: V2| chassis.locate(p);
+            let hi = |p: V2| cabin.locate(p);
+            self.mount_forces(&lo(c.p_mount_f_chassis), &hi(c.p_mount_f_cabin), &lo(c.p_mount_r_chassis), &hi(c.p_mount_r_cabin))
+        } else {
+            (0.0, 0.0)
+        };
+        out[29] = self.seat_force(&seat, (driver.r, driver.v));
+        out[30] = match &pose {
+            Some(pose) => {
+                let lower = link_frame(&chassis, &pose.lower, qd[QPSI]);
+                self.lift_force(&lower.locate(c.hitch.e_on_lower()), &chassis.locate(c.p_lift_arm)).0
+            }
+            None => 0.0,
+        };
         Ok(())
     }
 
@@ -138,22 +176,28 @@ impl Model {
         out[14] = f.fx_rear;
         out[15] = f.s;
         out[16] = f.sdot;
-        out[17] = f.strut.force;
-        out[18] = f.strut.f_hyd;
-        out[19] = f.strut.f_fric;
-        out[20] = f.strut.p_a;
-        out[21] = f.strut.p_b;
+        strut_channels(&f.strut, out);
         out[22] = y[Y_VA];
         out[23] = y[Y_VB];
-        out[24] = f.strut.p1;
-        out[25] = f.strut.p2;
-        out[26] = f.strut.q_9;
         out[27] = f.mount_front;
         out[28] = f.mount_rear;
         out[29] = f.seat;
         out[30] = f.lift;
     }
 
+}
+
+/// The strut channels (17-21 and 24-26 of [`CHANNELS`]) of the strut state `st`.
+#[inline(always)]
+fn strut_channels(st: &StrutState, out: &mut [f64]) {
+    out[17] = st.force;
+    out[18] = st.f_hyd;
+    out[19] = st.f_fric;
+    out[20] = st.p_a;
+    out[21] = st.p_b;
+    out[24] = st.p1;
+    out[25] = st.p2;
+    out[26] = st.q_9;
 }
 
 /// The acceleration channels (0-8 and 31 of [`CHANNELS`]) for the generalised accelerations

@@ -4,7 +4,7 @@ use std::cell::Cell;
 
 use rayon::prelude::*;
 
-use crate::kinematics::NQ;
+use crate::kinematics::{NQ, QZE};
 use crate::model::{Model, ModelError, CHANNELS, NSW, NY, STATE_NAMES, Y_VA, Y_VB, Y_Z};
 use crate::outputs::{lean_suffices, needs_implement, NCH};
 use crate::road::RoadInput;
@@ -139,6 +139,10 @@ pub struct RunOptions {
     pub states: bool,
     /// What the default tolerances are chosen for (when rtol <= 0).
     pub accuracy: Accuracy,
+    /// Factor on the tolerance of the axle rate (docs/model.md section 8, "The axle rate");
+    /// <= 0: with the default tolerances (rtol <= 0) the method's for the accuracy asked
+    /// ([`AXLE_TOL_DOPRI5`], ...), with tolerances given 1.
+    pub axle_tol_factor: f64,
 }
 
 /// What the default tolerances of a run are chosen for (docs/model.md section 8).
@@ -172,7 +176,7 @@ pub const ATOL_PER_RTOL: f64 = 1.0 / 50.0;
 /// method and tolerances chosen per model ([`resolve`]).
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { method: Method::Auto, rtol: 0.0, atol: 0.0, h: 0.0, h_max: 0.02, max_steps: 20_000_000, fs: 500.0, duration: 10.0, channels: Vec::new(), states: true, accuracy: Accuracy::Histories }
+        RunOptions { method: Method::Auto, rtol: 0.0, atol: 0.0, h: 0.0, h_max: 0.02, max_steps: 20_000_000, fs: 500.0, duration: 10.0, channels: Vec::new(), states: true, accuracy: Accuracy::Histories, axle_tol_factor: 0.0 }
     }
 }
 
@@ -186,12 +190,22 @@ pub fn resolve(model: &Model, o: &RunOptions) -> RunOptions {
     if r.method == Method::Auto {
         r.method = if model.transfer_rate() > 0.0 { Method::Ark4 } else { Method::Dopri5 };
     }
-    if !(r.rtol > 0.0) {
+    let defaulted = !(r.rtol > 0.0);
+    if defaulted {
         r.rtol = match (r.method == Method::Ark4, r.accuracy) {
             (true, Accuracy::Histories) => RTOL_ARK4,
             (false, Accuracy::Histories) => RTOL_DOPRI5,
             (true, Accuracy::Metrics) => RTOL_ARK4_METRICS,
             (false, Accuracy::Metrics) => RTOL_DOPRI5_METRICS,
+        };
+    }
+    if !(r.axle_tol_factor > 0.0) {
+        r.axle_tol_factor = match (defaulted, r.method, r.accuracy) {
+            (false, _, _) | (true, Method::Rk4, _) => 1.0,
+            (true, Method::Ark4, Accuracy::Histories) => AXLE_TOL_ARK4,
+            (true, Method::Ark4, Accuracy::Metrics) => AXLE_TOL_ARK4_METRICS,
+            (true, _, Accuracy::Histories) => AXLE_TOL_DOPRI5,
+            (true, _, Accuracy::Metrics) => AXLE_TOL_DOPRI5_METRICS,
         };
     }
     if !(r.atol > 0.0) {
@@ -243,6 +257,33 @@ pub fn atol_vector(model: &Model, atol: f64) -> Vec<f64> {
     v
 }
 
+/// Tolerance factor of the axle rate with the default tolerances (docs/model.md section 8, "The
+/// axle rate"; [`RunOptions::axle_tol_factor`]) of [`Method::Dopri5`] for time histories: the
+/// strut's orifices and the tyre damp the axle against the chassis within milliseconds, so a
+/// local error of its rate fades before it reaches the other states, yet at the tolerance of
+/// the other rates its error estimate set nearly every step (96 % of the squared error norm of
+/// the 50-s valve-closed run).
+pub const AXLE_TOL_DOPRI5: f64 = 10.0;
+/// The same for [`Method::Ark4`] for time histories (10 let one fast friction reversal of the
+/// 40-s valve-open run differ from the converged run by 0.9 % of the RMS; 3: 0.4 %).
+pub const AXLE_TOL_ARK4: f64 = 3.0;
+/// The same for [`Method::Dopri5`] for run metrics (10 let the metrics of the 1-mm orifice
+/// runs, where the method runs at its stability limit on the axle, drift by 0.09 %; 3: 0.05 %).
+pub const AXLE_TOL_DOPRI5_METRICS: f64 = 3.0;
+/// The same for [`Method::Ark4`] for run metrics.
+pub const AXLE_TOL_ARK4_METRICS: f64 = 10.0;
+
+/// Factors on the tolerance of each state ([`crate::solver::Options::tol_factor`]): 1 except
+/// the axle rate with the front suspension on (`axle`, the resolved
+/// [`RunOptions::axle_tol_factor`]).
+pub fn tol_factors(model: &Model, axle: f64) -> Vec<f64> {
+    let mut v = vec![1.0; NY];
+    if model.switches().front_suspension {
+        v[NQ + QZE] = axle;
+    }
+    v
+}
+
 /// Largest step of a run: the requested one, capped for the explicit adaptive method by the
 /// model's stability limit on the valve-9 transfer ([`Model::stable_step`]); the IMEX method
 /// treats that transfer implicitly and needs no cap.
@@ -285,6 +326,7 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
         method: o.method,
         rtol: o.rtol,
         atol: atol_vector(model, o.atol),
+        tol_factor: tol_factors(model, o.axle_tol_factor),
         h0: o.h,
         h_max: effective_h_max(model, o),
         h_min: 1e-13,
@@ -327,7 +369,7 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
         } else if lean {
             model.outputs_lean(t, y, &yp[NQ..2 * NQ], road, sys.held(), implement, buf)
         } else {
-            model.outputs_with(t, y, &yp[NQ..2 * NQ], road, sys.held(), buf)
+            model.outputs_all(t, y, &yp[NQ..2 * NQ], road, sys.held(), buf)
         }
         .map_err(|e| to_solve(t, e))?;
         if let Some(c) = sel.iter().find(|c| !buf[**c].is_finite()) {

@@ -117,8 +117,13 @@ pub fn seal_friction(p: &StrutParams, sdot: f64) -> f64 {
 /// Stribeck curve g(v) = F_c + (F_s - F_c) exp(-(v/v_s)^2) [N] (eq. 12).
 #[inline]
 pub fn stribeck(p: &StrutParams, v: f64) -> f64 {
-    let x = v / p.v_s;
-    p.f_c + (p.f_s - p.f_c) * (-x * x).exp()
+    let x2 = (v / p.v_s) * (v / p.v_s);
+    // beyond x^2 = 708 exp(-x^2) is subnormal or zero and F_c + (F_s - F_c) exp(-x^2) is F_c
+    // to the last bit (for any F_c > 1e-290 N); libm's underflow path is slow
+    if x2 > 708.0 {
+        return p.f_c;
+    }
+    p.f_c + (p.f_s - p.f_c) * (-x2).exp()
 }
 
 /// LuGre seal friction (Canudas de Wit et al. 1995): bristle rate

@@ -17,7 +17,7 @@ use ride_core::model::{Model, ModelError, CHANNELS, NY, STATE_NAMES};
 use ride_core::road::{RoadInput, Track};
 use ride_core::outputs::LEAN_CHANNELS;
 use ride_core::simulate::{effective_h_max, run_from, run_many, Accuracy, RunOptions, RunResult};
-use ride_core::simulate::{RTOL_ARK4, RTOL_ARK4_METRICS, RTOL_DOPRI5, RTOL_DOPRI5_METRICS};
+use ride_core::simulate::{AXLE_TOL_ARK4, AXLE_TOL_ARK4_METRICS, AXLE_TOL_DOPRI5, AXLE_TOL_DOPRI5_METRICS, RTOL_ARK4, RTOL_ARK4_METRICS, RTOL_DOPRI5, RTOL_DOPRI5_METRICS};
 use ride_core::solver::{Method, SolveError};
 use ride_core::strut;
 
@@ -88,6 +88,7 @@ fn run_options(d: &HashMap<String, f64>, method: &str) -> PyResult<RunOptions> {
             "fs" => o.fs = *v,
             "duration" => o.duration = *v,
             // 1: default tolerances chosen for run metrics, 0: for time histories
+            "axle_tol_factor" => o.axle_tol_factor = *v,
             "metrics_accuracy" => o.accuracy = if *v > 0.0 { Accuracy::Metrics } else { Accuracy::Histories },
             _ => return Err(PyValueError::new_err(format!("unknown solver option {k}"))),
         }
@@ -100,6 +101,19 @@ fn run_options(d: &HashMap<String, f64>, method: &str) -> PyResult<RunOptions> {
 fn rtol_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     for (acc, dopri5, ark4) in [("histories", RTOL_DOPRI5, RTOL_ARK4), ("metrics", RTOL_DOPRI5_METRICS, RTOL_ARK4_METRICS)] {
+        let m = PyDict::new(py);
+        m.set_item("dopri5", dopri5)?;
+        m.set_item("ark4", ark4)?;
+        d.set_item(acc, m)?;
+    }
+    Ok(d)
+}
+
+/// The default tolerance factors of the axle rate by accuracy and method (as
+/// [`rtol_defaults`]).
+fn axle_tol_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    for (acc, dopri5, ark4) in [("histories", AXLE_TOL_DOPRI5, AXLE_TOL_ARK4), ("metrics", AXLE_TOL_DOPRI5_METRICS, AXLE_TOL_ARK4_METRICS)] {
         let m = PyDict::new(py);
         m.set_item("dopri5", dopri5)?;
         m.set_item("ark4", ark4)?;
@@ -163,6 +177,7 @@ fn result_dict<'py>(py: Python<'py>, r: RunResult, h_max: f64) -> PyResult<Bound
     s.set_item("method", r.options.method.name())?;
     s.set_item("rtol", r.options.rtol)?;
     s.set_item("atol", r.options.atol)?;
+    s.set_item("axle_tol_factor", r.options.axle_tol_factor)?;
     d.set_item("stats", s)?;
     Ok(d)
 }
@@ -345,6 +360,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CHANNELS", CHANNELS.to_vec())?;
     m.add("LEAN_CHANNELS", LEAN_CHANNELS.iter().map(|i| CHANNELS[*i]).collect::<Vec<_>>())?;
     m.add("RTOL_DEFAULTS", rtol_defaults(m.py())?)?;
+    m.add("AXLE_TOL_DEFAULTS", axle_tol_defaults(m.py())?)?;
     m.add("STATE_NAMES", STATE_NAMES.to_vec())?;
     m.add_class::<CoreModel>()?;
     m.add_function(wrap_pyfunction!(simulate_many, m)?)?;

@@ -201,6 +201,10 @@ def _solver_key(solver) -> dict:
     if key["rtol"] is None and key["method"] != "rk4":
         key["accuracy"] = accuracy
         key["default_rtol"] = dict(_core.RTOL_DEFAULTS[accuracy])
+        if key["axle_tol_factor"] is None:
+            key["default_axle_tol_factor"] = dict(_core.AXLE_TOL_DEFAULTS[accuracy])
+    if key["axle_tol_factor"] is None:
+        del key["axle_tol_factor"]  # the hash of a study with tolerances given stays as before
     return key
 
 

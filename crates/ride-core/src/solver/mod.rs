@@ -118,6 +118,10 @@ pub struct Options {
     pub rtol: f64,
     /// Absolute tolerance per component.
     pub atol: Vec<f64>,
+    /// Factor on the whole tolerance of each component, `f_i (atol_i + rtol |y_i|)` (empty:
+    /// 1 for every component): a component whose local error the system damps faster than
+    /// the others can carry a larger one (docs/model.md section 8, the axle rate).
+    pub tol_factor: Vec<f64>,
     /// Initial step (adaptive) or the fixed step (Rk4); <= 0 = automatic.
     pub h0: f64,
     pub h_max: f64,
@@ -150,11 +154,22 @@ pub(crate) fn check_finite<S: OdeSystem>(sys: &S, t: f64, v: &[f64], what: &str)
     Ok(())
 }
 
-/// Error norm of a step: RMS of err_i / (atol_i + rtol max(|y0_i|, |y1_i|)).
+/// Tolerance of component i for a state of size `y`: f_i (atol_i + rtol |y|)
+/// ([`Options::tol_factor`]).
+#[inline(always)]
+pub(crate) fn tolerance(opts: &Options, i: usize, y: f64) -> f64 {
+    let sc = opts.atol[i] + opts.rtol * y;
+    match opts.tol_factor.get(i) {
+        Some(f) => f * sc,
+        None => sc,
+    }
+}
+
+/// Error norm of a step: RMS of err_i / (f_i (atol_i + rtol max(|y0_i|, |y1_i|))).
 pub(crate) fn err_norm(err: &[f64], y0: &[f64], y1: &[f64], opts: &Options) -> f64 {
     let mut s = 0.0;
     for i in 0..err.len() {
-        let sc = opts.atol[i] + opts.rtol * y0[i].abs().max(y1[i].abs());
+        let sc = tolerance(opts, i, y0[i].abs().max(y1[i].abs()));
         let e = err[i] / sc;
         s += e * e;
     }
@@ -165,7 +180,7 @@ pub(crate) fn err_norm(err: &[f64], y0: &[f64], y1: &[f64], opts: &Options) -> f
 /// of the embedded solution is O(h^order)) (Hairer, Norsett & Wanner, II.4).
 pub(crate) fn initial_step<S: OdeSystem>(sys: &S, t0: f64, y0: &[f64], f0: &[f64], opts: &Options, order: i32, stats: &mut Stats) -> Result<f64, SolveError> {
     let n = y0.len();
-    let sc: Vec<f64> = (0..n).map(|i| opts.atol[i] + opts.rtol * y0[i].abs()).collect();
+    let sc: Vec<f64> = (0..n).map(|i| tolerance(opts, i, y0[i].abs())).collect();
     let d0 = (y0.iter().zip(&sc).map(|(y, s)| (y / s).powi(2)).sum::<f64>() / n as f64).sqrt();
     let d1 = (f0.iter().zip(&sc).map(|(f, s)| (f / s).powi(2)).sum::<f64>() / n as f64).sqrt();
     let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
@@ -277,7 +292,7 @@ pub(crate) fn worst_component<S: OdeSystem>(sys: &S, err: &[f64], y0: &[f64], y1
     let mut worst = 0usize;
     let mut wv = -1.0;
     for i in 0..err.len() {
-        let sc = opts.atol[i] + opts.rtol * y0[i].abs().max(y1[i].abs());
+        let sc = tolerance(opts, i, y0[i].abs().max(y1[i].abs()));
         let v = (err[i] / sc).abs();
         if v > wv {
             wv = v;

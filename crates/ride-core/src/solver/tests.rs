@@ -18,7 +18,7 @@ impl OdeSystem for Oscillator {
 }
 
 fn opts(method: Method, rtol: f64, h0: f64) -> Options {
-    Options { method, rtol, atol: vec![rtol * 1e-3; 2], h0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 10_000_000 }
+    Options { method, rtol, atol: vec![rtol * 1e-3; 2], tol_factor: vec![], h0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 10_000_000 }
 }
 
 fn max_error(method: Method, rtol: f64, h0: f64) -> (f64, Stats) {
@@ -109,7 +109,7 @@ fn step_underflow_is_an_error_not_nan() {
             Ok(())
         }
     }
-    let o = Options { method: Method::Dopri5, rtol: 1e-6, atol: vec![1e-9], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-12, max_steps: 100_000 };
+    let o = Options { method: Method::Dopri5, rtol: 1e-6, atol: vec![1e-9], tol_factor: vec![], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-12, max_steps: 100_000 };
     let r = integrate(&Blowup, 0.0, &[1.0], 2.0, &[], &o, |_, _, _| Ok(()));
     let e = r.unwrap_err();
     assert!(e.time > 0.9 && e.time < 1.0001, "{e}");
@@ -233,7 +233,7 @@ mod ark {
         let sys = Stiff { lambda, imex };
         let t_out: Vec<f64> = (0..=500).map(|k| k as f64 * 0.02).collect();
         let mut e: f64 = 0.0;
-        let o = Options { method, rtol: 1e-6, atol: vec![1e-9; 3], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 10_000_000 };
+        let o = Options { method, rtol: 1e-6, atol: vec![1e-9; 3], tol_factor: vec![], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 10_000_000 };
         let s = integrate(&sys, 0.0, &[1.0, 0.0, 1.0], 10.0, &t_out, &o, |t, y, _| {
             e = e.max((y[0] - t.cos()).abs()).max((y[2] - t.cos()).abs());
             Ok(())
@@ -265,7 +265,7 @@ mod ark {
 
     #[test]
     fn auto_is_refused_by_the_integrator() {
-        let o = Options { method: Method::Auto, rtol: 1e-6, atol: vec![1e-9; 2], h0: 0.0, h_max: 1.0, h_min: 1e-14, max_steps: 100 };
+        let o = Options { method: Method::Auto, rtol: 1e-6, atol: vec![1e-9; 2], tol_factor: vec![], h0: 0.0, h_max: 1.0, h_min: 1e-14, max_steps: 100 };
         let r = integrate(&Oscillator { w: 1.0 }, 0.0, &[1.0, 0.0], 1.0, &[], &o, |_, _, _| Ok(()));
         assert!(r.unwrap_err().message.contains("auto"));
     }
@@ -334,7 +334,7 @@ mod bounce {
         let sys = Bounce { w, g, locate, held: Cell::new(None) };
         let t_out: Vec<f64> = (0..=1000).map(|k| k as f64 * 1e-3).collect();
         let mut e: f64 = 0.0;
-        let o = Options { method, rtol, atol: vec![rtol * 1e-3; 2], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 1_000_000 };
+        let o = Options { method, rtol, atol: vec![rtol * 1e-3; 2], tol_factor: vec![], h0: 0.0, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 1_000_000 };
         let s = integrate(&sys, 0.0, &[x0, 0.0], 1.0, &t_out, &o, |t, y, _| {
             e = e.max((y[0] - exact(x0, w, g, t)).abs() / x0);
             Ok(())
@@ -397,7 +397,7 @@ fn a_sliding_switch_does_not_stall_the_integration() {
     }
     for method in [Method::Dopri5, Method::Ark4] {
         let sys = Sliding { held: std::cell::Cell::new(None) };
-        let o = Options { method, rtol: 1e-6, atol: vec![1e-9], h0: 0.0, h_max: 0.01, h_min: 1e-14, max_steps: 100_000 };
+        let o = Options { method, rtol: 1e-6, atol: vec![1e-9], tol_factor: vec![], h0: 0.0, h_max: 0.01, h_min: 1e-14, max_steps: 100_000 };
         let t_out: Vec<f64> = (0..=100).map(|k| k as f64 * 0.01).collect();
         let mut x_end = f64::NAN;
         let s = integrate(&sys, 0.0, &[0.5], 1.0, &t_out, &o, |t, y, _| {
@@ -461,7 +461,7 @@ mod two_bits {
 
     pub fn run(method: Method, g: fn(f64) -> [f64; 2], t_end: f64) -> (f64, Stats) {
         let sys = Loaded { g, held: Cell::new(None) };
-        let o = Options { method, rtol: 1e-8, atol: vec![1e-10], h0: 1.0, h_max: 1.0, h_min: 1e-14, max_steps: 100_000 };
+        let o = Options { method, rtol: 1e-8, atol: vec![1e-10], tol_factor: vec![], h0: 1.0, h_max: 1.0, h_min: 1e-14, max_steps: 100_000 };
         let mut y_end = f64::NAN;
         let s = integrate(&sys, 0.0, &[0.0], t_end, &[t_end], &o, |_, y, _| {
             y_end = y[0];
