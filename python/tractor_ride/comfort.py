@@ -24,8 +24,12 @@ Digital realisation
 (``method="fft"``) it multiplies the spectrum of the zero-padded record by the analogue response
 at each FFT frequency: the magnitude and phase are the analogue weighting's (measured within
 0.1 % on sines up to fs/5), the cost one FFT pair, about 4x less than the filter below on an
-88-s record at 500 Hz; the padding (60 s) outlasts the impulse response, so the result is the
-linear, not circular, convolution. ``method="bilinear"`` is the causal recursive realisation:
+88-s record at 500 Hz; the padding outlasts the impulse response (by default the time in which
+the weighting's slowest pole decays by e^-36: 20 s for Wk, 101 s for Wf;
+:func:`impulse_decay_time`), so that the convolution does not wrap round: a padding five times as
+long changes the weighted RMS and VDV by less than 1e-6 and no sample by more than 5e-5 of the
+peak (tests/test_comfort.py; the spectrum is cut at fs/2, which leaves the realisation a slowly
+decaying tail: 1.7e-5 of the peak for Wk at 500 Hz, 3e-6 with the earlier fixed 60 s). ``method="bilinear"`` is the causal recursive realisation:
 it up-samples the signal by ``oversample`` (8) with a polyphase anti-imaging filter (:func:`scipy.signal.resample_poly`),
 filters it with the bilinear transform of the analogue zeros and poles at the raised rate
 (second-order sections, :func:`scipy.signal.sosfilt`) and decimates back. With 8x over-sampling
@@ -48,7 +52,7 @@ from scipy import signal as _sig
 from .errors import ParameterError
 
 __all__ = [
-    "WEIGHTINGS", "weighting_response", "weight", "rms", "weighted_rms", "running_rms", "mtvv",
+    "WEIGHTINGS", "weighting_response", "impulse_decay_time", "weight", "rms", "weighted_rms", "running_rms", "mtvv",
     "vdv", "crest_factor", "evdv", "BasicMethodCheck", "basic_method_check", "AXIS_FACTORS",
     "vector_sum", "daily_exposure_a8", "vdv_exposure", "exposure_limits", "EAV_A8", "ELV_A8",
     "EAV_VDV", "ELV_VDV", "COMFORT_BANDS", "comfort_band", "seat", "ride_summary",
@@ -160,8 +164,18 @@ def _digital_sos(name: str, fs_int: float) -> np.ndarray:
     return _sig.zpk2sos(z, p, k)
 
 
+@functools.lru_cache(maxsize=None)
+def impulse_decay_time(name: str = "Wk", decades: float = 36.0 / math.log(10.0)) -> float:
+    """Time [s] in which the impulse response of a weighting falls by ``decades`` powers of ten
+    (default 15.6, i.e. e^-36: below double precision), from its slowest pole p: ``ln(10)
+    decades / min |Re p|``. The default zero padding of :func:`weight` (``"fft"``)."""
+    _check_name(name)
+    rates = [-np.roots(den).real.max() for _, den in _sections(name)]
+    return float(math.log(10.0) * decades / min(rates))
+
+
 def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversample: int = 8,
-           pad: float = 60.0) -> np.ndarray:
+           pad: float | None = None) -> np.ndarray:
     """Frequency-weighted time history (digital realisation of :func:`weighting_response`).
 
     Parameters
@@ -180,9 +194,10 @@ def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversamp
         streaming use.
     oversample : int
         Internal over-sampling factor [-] of the bilinear filter (>= 1; default 8).
-    pad : float
+    pad : float, optional
         Zeros appended before the FFT [s] (``"fft"``), longer than the weighting's impulse
-        response (a few seconds for Wk, tens for Wf), so that the convolution does not wrap.
+        response so that the convolution does not wrap; default :func:`impulse_decay_time`
+        (20 s for Wk and Wd, 101 s for Wf).
 
     Returns
     -------
@@ -197,7 +212,7 @@ def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversamp
     _check_name(name)
     x = x - x.mean()
     if method == "fft":
-        pad = _check_positive(pad, "pad", "s")
+        pad = impulse_decay_time(name) if pad is None else _check_positive(pad, "pad", "s")
         from scipy import fft as _fft
 
         n = _fft.next_fast_len(x.size + int(math.ceil(pad * fs)), real=True)

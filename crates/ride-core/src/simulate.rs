@@ -156,9 +156,9 @@ pub enum Accuracy {
     Metrics,
 }
 
-/// Default relative tolerance of Dopri5 (docs/model.md section 8: with the switches located,
-/// 0.29 % of the RMS pointwise from a converged run on the 20-s case-IV run; 2e-5 let halving
-/// move a channel by 0.95 % on a class-F road).
+/// Default relative tolerance of Dopri5 (docs/model.md section 8: with the switches located and
+/// the axle factor [`AXLE_TOL_DOPRI5`], 0.43 % of the RMS pointwise from a converged run on the
+/// 20-s case-IV run; 2e-5 let halving move a channel by 0.95 % on a class-F road).
 pub const RTOL_DOPRI5: f64 = 1e-5;
 /// Default relative tolerance of Ark4: its error estimate is of the embedded 3rd-order solution;
 /// at 7e-7 halving it moves no channel of the 40-s valve-open run by more than 0.8 % of its

@@ -69,6 +69,26 @@ pub const BI: [[f64; 3]; STAGES] = [
     [-11397109935349.0 / 6675773540249.0, 3843.0 / 706.0, -17219254887155.0 / 4939391667607.0],
 ];
 
+/// The coefficients P_m = h sum_j BI_jm F_j (m = 0, 1, 2) of the dense output of a step
+/// `y(t + th h) = y + th (P0 + th (P1 + th P2))` from its stage derivatives `k`.
+fn dense_coefficients(k: &[Vec<f64>], h: f64, pc: &mut [Vec<f64>; 3]) {
+    let mut w = [[0.0; STAGES]; 3];
+    for j in 0..STAGES {
+        for m in 0..3 {
+            w[m][j] = h * BI[j][m];
+        }
+    }
+    for i in 0..pc[0].len() {
+        for m in 0..3 {
+            let mut v = 0.0;
+            for j in 0..STAGES {
+                v += w[m][j] * k[j][i];
+            }
+            pc[m][i] = v;
+        }
+    }
+}
+
 pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     sys: &S,
     t0: f64,
@@ -95,6 +115,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
     let mut err = vec![0.0; n];
     let mut yi = vec![0.0; n];
     let mut ypi = vec![0.0; n];
+    let mut pc: [Vec<f64>; 3] = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
     let (mut next_out, mut sw) = begin_integration(sys, t0, &y, &mut k[0], t_out, &mut stats, &mut output, true)?;
     let mut h = if opts.h0 > 0.0 { opts.h0.min(opts.h_max) } else { initial_step(sys, t, &y, &k[0], opts, 4, &mut stats)? };
     // the controller's exponents for an error estimate of order 4 (embedded order 3)
@@ -104,12 +125,21 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
         let mut stage_failed = None;
         for s in 1..STAGES {
             // Y_s = y + h sum_j a_sj F_j, with aI on the implicit components and aE on the others
-            yt.copy_from_slice(&y);
-            for (j, kj) in k.iter().enumerate().take(s) {
-                let (ae, ai) = (h * AE[s][j], h * AI[s][j]);
-                for ((v, kv), imp) in yt.iter_mut().zip(kj.iter()).zip(implicit.iter()) {
-                    *v += if *imp { ai } else { ae } * kv;
+            // (summed per component: a sweep over the stages per component keeps the sum in a
+            // register where one over the components per stage stored and reloaded it)
+            let mut ae = [0.0; STAGES];
+            let mut ai = [0.0; STAGES];
+            for j in 0..s {
+                ae[j] = h * AE[s][j];
+                ai[j] = h * AI[s][j];
+            }
+            for i in 0..n {
+                let a = if implicit[i] { &ai } else { &ae };
+                let mut v = y[i];
+                for j in 0..s {
+                    v += a[j] * k[j][i];
                 }
+                yt[i] = v;
             }
             // the previous stage's derivative is the predictor the system may start from
             let (prev, cur) = k.split_at_mut(s);
@@ -138,20 +168,22 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
         } else {
             // explicit components of y_{n+1} (the implicit ones are the last stage's) and the
             // error estimate h sum (b_j - d_j) F_j
-            for i in 0..n {
-                if !implicit[i] {
-                    y1[i] = y[i];
-                }
-                err[i] = 0.0;
+            let mut b = [0.0; STAGES];
+            let mut be = [0.0; STAGES];
+            for j in 0..STAGES {
+                b[j] = h * B[j];
+                be[j] = h * (B[j] - D[j]);
             }
-            for (j, kj) in k.iter().enumerate() {
-                let (b, e) = (h * B[j], h * (B[j] - D[j]));
-                for (((v, ev), kv), imp) in y1.iter_mut().zip(err.iter_mut()).zip(kj.iter()).zip(implicit.iter()) {
-                    if !*imp {
-                        *v += b * kv;
-                    }
-                    *ev += e * kv;
+            for i in 0..n {
+                let (mut v, mut ev) = (y[i], 0.0);
+                for j in 0..STAGES {
+                    v += b[j] * k[j][i];
+                    ev += be[j] * k[j][i];
                 }
+                if !implicit[i] {
+                    y1[i] = v;
+                }
+                err[i] = ev;
             }
             let e = err_norm(&err, &y, &y1, opts);
             if e.is_finite() { e } else { 1e10 }
@@ -159,19 +191,13 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
         // the verdict on the switches of a step the error test accepted
         let verdict = if e <= 1.0 {
             check_finite(sys, t + h, &y1, "state")?;
+            // the dense output y(t + th h) = y + th (P0 + th (P1 + th P2)), P_m = h sum_j BI_jm F_j
+            dense_coefficients(&k, h, &mut pc);
             Some(if sw.active() {
-                let kr = &k;
-                let yr = &y;
+                let (pr, yr) = (&pc, &y);
                 sw.check(sys, t, h, &y1, |th, out| {
-                    let mut w = [0.0; STAGES];
-                    for j in 0..STAGES {
-                        w[j] = h * th * (BI[j][0] + th * (BI[j][1] + th * BI[j][2]));
-                    }
-                    out.copy_from_slice(yr);
-                    for (j, kj) in kr.iter().enumerate() {
-                        for (v, kv) in out.iter_mut().zip(kj.iter()) {
-                            *v += w[j] * kv;
-                        }
+                    for i in 0..n {
+                        out[i] = yr[i] + th * (pr[0][i] + th * (pr[1][i] + th * pr[2][i]));
                     }
                 }, &mut stats)?
             } else {
@@ -193,19 +219,11 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
             while next_out < t_out.len() && t_out[next_out] <= t_new {
                 let to = t_out[next_out];
                 let th = (to - t) / h;
-                let mut w = [0.0; STAGES];
-                let mut wp = [0.0; STAGES];
-                for j in 0..STAGES {
-                    w[j] = h * th * (BI[j][0] + th * (BI[j][1] + th * BI[j][2]));
-                    wp[j] = BI[j][0] + th * (2.0 * BI[j][1] + th * 3.0 * BI[j][2]);
-                }
-                yi.copy_from_slice(&y);
-                ypi.fill(0.0);
-                for (j, kj) in k.iter().enumerate() {
-                    for ((v, vp), kv) in yi.iter_mut().zip(ypi.iter_mut()).zip(kj.iter()) {
-                        *v += w[j] * kv;
-                        *vp += wp[j] * kv;
-                    }
+                let inv_h = 1.0 / h;
+                for i in 0..n {
+                    let (p0, p1, p2) = (pc[0][i], pc[1][i], pc[2][i]);
+                    yi[i] = y[i] + th * (p0 + th * (p1 + th * p2));
+                    ypi[i] = (p0 + th * (2.0 * p1 + th * 3.0 * p2)) * inv_h;
                 }
                 output(to, &yi, &ypi)?;
                 next_out += 1;
