@@ -9,8 +9,10 @@ seeded), valve 9 alternately closed and open. Every run includes its metrics
 
 Scaling from 1 to 2 workers:
 
-* local (default): each measurement in a fresh subprocess with ``RAYON_NUM_THREADS=w`` (the
-  core's thread pool) and ``jobs=w`` chunks in flight;
+* local (default): each measurement in a fresh subprocess confined to w cores
+  (``os.sched_setaffinity``; the core's thread pool ``RAYON_NUM_THREADS=w``), with the local
+  executor's default chunks in flight (the usable cores plus one), so that every thread of the
+  study, the core's and the Python-side metrics', shares those w cores;
 * ``--dask``: a ``distributed.LocalCluster`` of w single-threaded worker processes on loopback
   (``RAYON_NUM_THREADS=1`` in each).
 
@@ -60,13 +62,14 @@ def measure(n: int, jobs: int, cluster=None, fs: float = 500.0) -> dict:
 
 
 def _child(args) -> None:
-    print(json.dumps(measure(args.points, args.jobs, fs=args.fs)))
+    print(json.dumps(measure(args.points, None, fs=args.fs)))
 
 
 def local(n: int, workers: int, fs: float) -> dict:
     env = {**os.environ, "RAYON_NUM_THREADS": str(workers), "MPLBACKEND": "Agg"}
-    out = subprocess.run([sys.executable, __file__, "--child", "--points", str(n), "--jobs",
-                          str(workers), "--fs", str(fs)], env=env, check=True,
+    cpus = sorted(os.sched_getaffinity(0))[:workers]
+    out = subprocess.run([sys.executable, __file__, "--child", "--points", str(n), "--cpus",
+                          ",".join(map(str, cpus)), "--fs", str(fs)], env=env, check=True,
                          capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
@@ -87,12 +90,14 @@ def main(argv=None) -> None:
     ap.add_argument("--dask", action="store_true", help="1 vs 2 Dask worker processes")
     ap.add_argument("--fs", type=float, default=500.0, help="output sample rate [Hz]")
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
-    ap.add_argument("--jobs", type=int, default=2, help=argparse.SUPPRESS)
+    ap.add_argument("--cpus", default="", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:
+        if args.cpus:  # before the core starts its threads
+            os.sched_setaffinity(0, {int(c) for c in args.cpus.split(",")})
         return _child(args)
     run = dask if args.dask else local
-    kind = "Dask worker processes" if args.dask else "local (RAYON_NUM_THREADS = jobs)"
+    kind = "Dask worker processes" if args.dask else "local (process confined to w cores)"
     print(f"sweep benchmark: {args.points} points, case IV, synthetic-100m, 1.21 m/s, "
           f"fs {args.fs:g} Hz; {kind}; {os.cpu_count()} cores")
     results = {}

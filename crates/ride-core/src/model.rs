@@ -13,7 +13,7 @@ use crate::kinematics::*;
 use crate::mass::TreeMass;
 use crate::road::RoadInput;
 use crate::solver::events::regime_of;
-use crate::strut::{direction, evaluate as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stop_at, stop_energy, Stop, StrutState};
+use crate::strut::{direction, evaluate_with as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stop_at, stop_energy, Stop, StrutState};
 use crate::vec2::{dot, norm, scale, sub, V2};
 
 pub const NY: usize = 21;
@@ -467,6 +467,12 @@ impl Model {
     /// section 8). `None`: the regime of the state.
     #[inline(always)]
     pub fn forces_in(&self, t: f64, y: &[f64], k: &Kin, road: &RoadInput, lock: Option<u32>) -> Forces {
+        self.forces_with(t, y, k, road, lock, None)
+    }
+
+    /// [`Model::forces_in`] with the valve-9 flow given when an implicit stage has solved it.
+    #[inline(always)]
+    fn forces_with(&self, t: f64, y: &[f64], k: &Kin, road: &RoadInput, lock: Option<u32>, q_9: Option<f64>) -> Forces {
         let c = &self.cfg;
         let sw = c.sw;
         let d = self.design();
@@ -491,7 +497,7 @@ impl Model {
         if sw.front_suspension {
             f.s = (k.axle.r[1] - d.axle.r[1]) - (k.strut_top.r[1] - d.strut_top.r[1]);
             f.sdot = k.axle.v[1] - k.strut_top.v[1];
-            f.strut = self.strut_in(f.s, f.sdot, y, lock);
+            f.strut = self.strut_in(f.s, f.sdot, y, lock, q_9);
         }
         f.regime = match lock {
             Some(r) => r,
@@ -532,7 +538,7 @@ impl Model {
     /// of y, in the regime `lock` when given (the stop and the direction of the LuGre law held),
     /// else in the state's ([`Model::forces_in`]).
     #[inline(always)]
-    pub(crate) fn strut_in(&self, s: f64, sdot: f64, y: &[f64], lock: Option<u32>) -> StrutState {
+    pub(crate) fn strut_in(&self, s: f64, sdot: f64, y: &[f64], lock: Option<u32>, q_9: Option<f64>) -> StrutState {
         let c = &self.cfg;
         let (bump, rebound) = (REGIME_STOP_COMPRESSION | REGIME_BUMP_PUSHING, REGIME_STOP_EXTENSION | REGIME_REBOUND_PUSHING);
         let stop = match lock {
@@ -541,11 +547,8 @@ impl Model {
             Some(_) => Stop::Free,
             None => stop_at(&c.strut, s),
         };
-        let dir = match lock {
-            Some(r) => if r & REGIME_COMPRESSING != 0 { 1.0 } else { -1.0 },
-            None => direction(sdot),
-        };
-        strut_eval(&c.strut, s, sdot, y[Y_VA], y[Y_VB], y[Y_Z], stop, dir, lock.is_some())
+        let dir = lugre_direction(lock, sdot);
+        strut_eval(&c.strut, s, sdot, y[Y_VA], y[Y_VB], y[Y_Z], stop, dir, lock.is_some(), q_9)
     }
 
     /// Lift-rod tension [N] and its direction on E (unit vector E -> F) from the rod's end E on
@@ -735,7 +738,14 @@ impl Model {
 
     #[inline]
     pub(crate) fn finish(&self, t: f64, y: &[f64], road: &RoadInput, k: &Kin, dy: &mut [f64], lock: Option<u32>) -> Result<Forces, ModelError> {
-        let f = self.forces_in(t, y, k, road, lock);
+        self.finish_with(t, y, road, k, dy, lock, None)
+    }
+
+    /// [`Model::finish`] with the valve-9 flow given when an implicit stage has solved it.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn finish_with(&self, t: f64, y: &[f64], road: &RoadInput, k: &Kin, dy: &mut [f64], lock: Option<u32>, q_9: Option<f64>) -> Result<Forces, ModelError> {
+        let f = self.forces_with(t, y, k, road, lock, q_9);
         let (m, mut r) = self.assemble(k, &f);
         if !m.solve(&mut r) {
             return Err(ModelError { message: "mass matrix is not positive definite".into(), quantity: "mass_matrix".into() });
@@ -792,14 +802,10 @@ impl Model {
             let sdot = k.axle.v[1] - k.strut_top.v[1];
             let p = &self.cfg.strut;
             if sw.friction && sw.lugre {
-                let dir = match lock {
-                    Some(r) => if r & REGIME_COMPRESSING != 0 { 1.0 } else { -1.0 },
-                    None => direction(sdot),
-                };
-                y[Y_Z] = lugre_implicit(p, sdot, y[Y_Z], g, dir);
+                y[Y_Z] = lugre_implicit(p, sdot, y[Y_Z], g, lugre_direction(lock, sdot));
             }
             // predictor: the known part plus g times the rate the solver passes in dy
-            let guess = y[Y_VA] + g * dy[Y_VA];
+            let (c_a, guess) = (y[Y_VA], y[Y_VA] + g * dy[Y_VA]);
             match gas_volumes_implicit(p, sdot, y[Y_VA], y[Y_VB], g, guess) {
                 Some((va, vb)) => {
                     y[Y_VA] = va;
@@ -811,6 +817,12 @@ impl Model {
                         quantity: "accumulator_a_volume".into(),
                     })
                 }
+            }
+            // the valve-9 flow of the solved loop equation (V_A' = -(A_1 sdot - q_9) =
+            // (V_A - c_a)/g): the strut need not solve it again
+            if p.r_9.is_finite() && g > 0.0 {
+                let q_9 = p.a1 * sdot + (y[Y_VA] - c_a) / g;
+                return self.finish_with(t, y, road, &k, dy, lock, Some(q_9)).map(|f| f.regime);
             }
         }
         self.finish(t, y, road, &k, dy, lock).map(|f| f.regime)
@@ -951,6 +963,15 @@ pub(crate) fn tyre_force(spring: f64, law: f64, lock: Option<u32>, bits: u32) ->
 #[inline(always)]
 pub(crate) fn link_frame(chassis: &Frame, r: &crate::fourbar::RelPose, psi_rate: f64) -> Frame {
     chassis.moving(QPSI, psi_rate, r.p, r.dp, r.ddp, (r.cth, r.sth), r.dth, r.ddth)
+}
+
+/// Direction of the LuGre law (+1 compressing): the one held in `lock`, else the strut rate's.
+#[inline(always)]
+fn lugre_direction(lock: Option<u32>, sdot: f64) -> f64 {
+    match lock {
+        Some(r) => if r & REGIME_COMPRESSING != 0 { 1.0 } else { -1.0 },
+        None => direction(sdot),
+    }
 }
 
 /// Add a body (origin point `p`, angular row and convective angular acceleration `ang` when it

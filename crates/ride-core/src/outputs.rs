@@ -145,7 +145,7 @@ impl Model {
         if !all {
             return Ok(());
         }
-        let st = if strut { self.strut_in(l.s, l.sdot, y, lock) } else { StrutState::default() };
+        let st = if strut { self.strut_in(l.s, l.sdot, y, lock, None) } else { StrutState::default() };
         strut_channels(&st, out);
         (out[27], out[28]) = if c.sw.cabin_suspension {
             let lo = |p: V2| chassis.locate(p);

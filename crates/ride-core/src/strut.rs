@@ -387,11 +387,24 @@ pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f
 /// unclipped [`stop_law`] ([`lugre_friction_dir`]).
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: f64, stop: Stop, dir: f64, held: bool) -> StrutState {
+    evaluate_with(p, s, sdot, v_a, v_b, z, stop, dir, held, None)
+}
+
+/// [`evaluate`] with the valve-9 flow `q_9` [m^3/s] given when known (an implicit stage has
+/// just solved the loop equation for it, [`gas_volumes_implicit`]), else solved from the
+/// pressures ([`valve9_flow`]).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn evaluate_with(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: f64, stop: Stop, dir: f64, held: bool, q_9: Option<f64>) -> StrutState {
     let p_a = gas_pressure(p.p_a0, p.v_a0, p.n, v_a);
     let p_b = gas_pressure(p.p_b0, p.v_b0, p.n, v_b);
     let a1 = p.a1 * sdot;
     let a2 = p.a2 * sdot;
-    let q_9 = if p.r_9.is_finite() { valve9_flow(p, p_a, p_b, a1, a2) } else { 0.0 };
+    let q_9 = match q_9 {
+        Some(q) => q,
+        None if p.r_9.is_finite() => valve9_flow(p, p_a, p_b, a1, a2),
+        None => 0.0,
+    };
     let q_a = a1 - q_9;
     let q_b = a2 - q_9;
     let p1 = p_a + orifice_dp(p.r_a, p.qt_a, q_a);

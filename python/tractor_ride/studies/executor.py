@@ -7,8 +7,9 @@ parameter set, speed, case) that share one road and one set of run settings. A c
 returns one record per task with its metrics or its error. Executors only decide *where*
 chunks run:
 
-* :class:`LocalExecutor` - ``jobs`` chunks in flight in threads of this process (default 2),
-  so the Python-side metric work of one chunk overlaps the core's integration of the next. The
+* :class:`LocalExecutor` - ``jobs`` chunks in flight in threads of this process (default: the
+  cores this process may use, plus one), so that the Python-side metric work of a finished chunk
+  overlaps the core's integration of the others and the core's threads never wait for it. The
   core's own thread pool uses all cores (``RAYON_NUM_THREADS`` caps it; read once per process).
 * :class:`DaskExecutor` - chunks submitted to a ``distributed`` cluster (a scheduler address
   ``"tcp://host:8786"`` or a ``distributed.Client``); the road is scattered once to every
@@ -158,16 +159,27 @@ def chunked(tasks: Sequence[Task], size: int) -> list[list[Task]]:
     return out
 
 
+def _usable_cores() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):  # not Linux
+        return max(1, os.cpu_count() or 1)
+
+
 class LocalExecutor:
-    """Run chunks in ``jobs`` threads of this process (each chunk parallel in the core)."""
+    """Run chunks in ``jobs`` threads of this process (each chunk parallel in the core).
+
+    ``jobs`` is the number of chunks in flight; default the cores this process may use plus
+    one (with two in flight on two cores, the core's threads waited while both chunks were in
+    their Python-side metrics: 1.89 of 2 cores busy)."""
 
     name = "local"
 
     def __init__(self, jobs: int | None = None):
-        self.jobs = max(1, int(jobs)) if jobs else 2
+        self.jobs = max(1, int(jobs)) if jobs else _usable_cores() + 1
 
     def default_chunk(self, n: int) -> int:
-        cores = os.cpu_count() or 1
+        cores = _usable_cores()
         return max(2 * cores, min(8, math.ceil(n / (4 * self.jobs)) or 1))
 
     def run(self, chunks: Sequence[Sequence[Task]], road, settings: Settings) -> Iterator[tuple]:
