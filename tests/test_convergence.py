@@ -128,7 +128,7 @@ def test_linearisation_keeps_every_live_state():
 @pytest.mark.parametrize("valve9", ["closed", "open"])
 def test_metric_tolerances_keep_every_metric_converged(road, valve9):
     # the studies' default (SolverOptions(accuracy="metrics")): each metric of comfort() within
-    # 0.1 % of a converged run and of a run at half the tolerances (measured: 0.015 %)
+    # 0.1 % of a converged run and of a run at half the tolerances (measured: 0.051 %)
     study = tr.SolverOptions(accuracy="metrics")
     kw = dict(case="IV", valve9=valve9, duration=30.0, channels=tr.METRIC_CHANNELS, states=False)
     a = tr.simulate(None, road, 1.21, solver=study, **kw)

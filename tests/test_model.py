@@ -209,6 +209,35 @@ def test_unknown_case_and_switch():
         tr.simulate(None, flat_inputs(1.0), 2.0, duration=1.0, initial_state={"nope": 1.0})
 
 
+def test_the_axle_rate_tolerance_factor_goes_with_the_default_tolerances():
+    # docs/model.md section 8, "The axle rate": a factor on the axle rate's tolerance with the
+    # default tolerances (per method and accuracy), 1 with tolerances given unless set
+    road = tr.road.iso8608("D", length=14.0, seed=4)
+    kw = dict(duration=5.0, fs=50.0, channels=["seat_acc_z"], states=False)
+    run = lambda **o: tr.simulate(None, road, 2.0, **kw, **o).meta["solver"]  # noqa: E731
+    assert _core.AXLE_TOL_DEFAULTS == {"histories": {"dopri5": 10.0, "ark4": 3.0},
+                                       "metrics": {"dopri5": 3.0, "ark4": 10.0}}
+    assert run(valve9="closed")["axle_tol_factor"] == 10.0
+    assert run(valve9="open")["axle_tol_factor"] == 3.0
+    assert run(valve9="closed", solver=tr.SolverOptions(accuracy="metrics"))["axle_tol_factor"] == 3.0
+    assert run(valve9="open", solver=tr.SolverOptions(accuracy="metrics"))["axle_tol_factor"] == 10.0
+    assert run(valve9="closed", solver=tr.SolverOptions(rtol=1e-5))["axle_tol_factor"] == 1.0
+    # the factor loosens the axle rate only: fewer steps than with the same tolerances at 1, more
+    # than with every tolerance ten times looser
+    s10 = run(valve9="closed")
+    s1 = run(valve9="closed", solver=tr.SolverOptions(rtol=1e-5, axle_tol_factor=1.0))
+    loose = run(valve9="closed", solver=tr.SolverOptions(rtol=1e-4, axle_tol_factor=1.0))
+    assert s10["rtol"] == s1["rtol"] == 1e-5
+    assert loose["n_steps"] < s10["n_steps"] < s1["n_steps"]
+    # the front axle is rigid in cases I-III: no factor to apply, the same steps either way
+    a = run(case="III")
+    b = run(case="III", solver=tr.SolverOptions(rtol=1e-5, atol=2e-7))
+    assert a["n_steps"] == b["n_steps"]
+    for bad in (0.0, -1.0, float("nan"), 1e7, "3"):
+        with pytest.raises(ParameterError, match="axle_tol_factor"):
+            tr.SolverOptions(axle_tol_factor=bad)
+
+
 def test_core_exposes_its_names():
     assert tuple(_core.STATE_NAMES) == STATE_NAMES
     assert len(set(_core.CHANNELS)) == len(_core.CHANNELS)

@@ -107,3 +107,13 @@ def test_killed_study_resumes_with_one_row_per_point(tmp_path):
     assert set(stored.index) == set(clean.table.hash)
     np.testing.assert_array_equal(stored.loc[clean.table.hash, "seat_wk_rms"].to_numpy(),
                                   clean.table.seat_wk_rms.to_numpy())
+
+
+def test_the_local_executor_keeps_one_chunk_more_in_flight_than_cores():
+    # so that the core's threads never wait while every chunk is in its Python-side metrics
+    from tractor_ride.studies.executor import LocalExecutor
+
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    assert LocalExecutor().jobs == cores + 1
+    assert LocalExecutor(1).jobs == 1 and LocalExecutor(5).jobs == 5
+    assert LocalExecutor().default_chunk(1000) == max(2 * cores, 8)

@@ -44,7 +44,8 @@ class CoreModel:
         """Run from y0 (default the equilibrium); RuntimeError(message, time, quantity) on failure.
 
         method: "auto", "dopri5", "ark4" or "rk4"; options rtol/atol 0 = the method's default
-        (for time histories, or for run metrics with "metrics_accuracy": 1).
+        (for time histories, or for run metrics with "metrics_accuracy": 1); "axle_tol_factor"
+        0 = with the default tolerances the method's (AXLE_TOL_DEFAULTS), else 1.
         channels: indices into CHANNELS to record, in that order (None: all; "channel_index" of
         the result); states: whether to record the states ("states" empty otherwise).
         The result's "stats" carry the method and tolerances used."""

@@ -152,7 +152,7 @@ pub enum Accuracy {
     /// RMS at any sample ([`RTOL_DOPRI5`], [`RTOL_ARK4`]).
     Histories,
     /// Run metrics (RMS, VDV, MTVV, crest factor of the channels of a study): each within
-    /// about 0.02 % of a converged run ([`RTOL_DOPRI5_METRICS`], [`RTOL_ARK4_METRICS`]).
+    /// about 0.05 % of a converged run ([`RTOL_DOPRI5_METRICS`], [`RTOL_ARK4_METRICS`]).
     Metrics,
 }
 

@@ -465,6 +465,16 @@ mod tests {
                         let ra = va - c_a - g * (-st.q_a);
                         let rb = vb - c_b - g * st.q_b;
                         assert!(ra.abs() < 1e-11 * (c_a + c_b) && rb.abs() < 1e-11 * (c_a + c_b), "{a9} {sdot} {g}: {ra:e} {rb:e}");
+                        // the valve-9 flow the stage passes on (Model::implicit_stage: from the
+                        // solved volumes) is the loop equation's at the solved pressures
+                        if p.r_9.is_finite() {
+                            let q9 = p.a1 * sdot + (va - c_a) / g;
+                            let with = evaluate_with(&p, 0.0, sdot, va, vb, 0.0, Stop::Free, direction(sdot), false, Some(q9));
+                            // within the solve's tolerance on the volumes (1e-12 of their total) over g
+                            let tol = 2e-12 * (c_a + c_b) / g + 1e-12 * st.q_9.abs();
+                            assert!((q9 - st.q_9).abs() < tol, "{a9} {sdot} {g}: q9 {q9:e} vs {:e}", st.q_9);
+                            assert!((with.force - st.force).abs() < 1e-6 * st.force.abs().max(1.0), "{} vs {}", with.force, st.force);
+                        }
                         // any start, near or far, reaches the same solution
                         for guess in [va * (1.0 + 1e-6), 0.5 * (c_a + c_b), -1.0, 1.0] {
                             let (va2, vb2) = gas_volumes_implicit(&p, sdot, c_a, c_b, g, guess).unwrap();
