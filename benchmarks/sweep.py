@@ -9,10 +9,12 @@ seeded), valve 9 alternately closed and open. Every run includes its metrics
 
 Scaling from 1 to 2 workers:
 
-* local (default): each measurement in a fresh subprocess confined to w cores
-  (``os.sched_setaffinity``; the core's thread pool ``RAYON_NUM_THREADS=w``), with the local
-  executor's default chunks in flight (the usable cores plus one), so that every thread of the
-  study, the core's and the Python-side metrics', shares those w cores;
+* local (default): each measurement in a fresh subprocess confined to w logical CPUs
+  (``os.sched_setaffinity``, the first w this process may use; they may be hyper-threads of one
+  core; the core's thread pool ``RAYON_NUM_THREADS=w``), with the local executor's default
+  chunks in flight, so that every thread of the study, the core's and the Python-side
+  metrics', shares those w CPUs; where the affinity cannot be set (not Linux) only the core's
+  pool is capped and the figure says so;
 * ``--dask``: a ``distributed.LocalCluster`` of w single-threaded worker processes on loopback
   (``RAYON_NUM_THREADS=1`` in each).
 
@@ -67,10 +69,13 @@ def _child(args) -> None:
 
 def local(n: int, workers: int, fs: float) -> dict:
     env = {**os.environ, "RAYON_NUM_THREADS": str(workers), "MPLBACKEND": "Agg"}
-    cpus = sorted(os.sched_getaffinity(0))[:workers]
-    out = subprocess.run([sys.executable, __file__, "--child", "--points", str(n), "--cpus",
-                          ",".join(map(str, cpus)), "--fs", str(fs)], env=env, check=True,
-                         capture_output=True, text=True)
+    cmd = [sys.executable, __file__, "--child", "--points", str(n), "--fs", str(fs)]
+    if hasattr(os, "sched_getaffinity"):
+        cpus = sorted(os.sched_getaffinity(0))[:workers]
+        if len(cpus) < workers:
+            raise SystemExit(f"{workers} workers asked, this process may use {len(cpus)} CPUs")
+        cmd += ["--cpus", ",".join(map(str, cpus))]
+    out = subprocess.run(cmd, env=env, check=True, capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -97,7 +102,9 @@ def main(argv=None) -> None:
             os.sched_setaffinity(0, {int(c) for c in args.cpus.split(",")})
         return _child(args)
     run = dask if args.dask else local
-    kind = "Dask worker processes" if args.dask else "local (process confined to w cores)"
+    confined = hasattr(os, "sched_setaffinity")
+    kind = "Dask worker processes" if args.dask else (
+        "local (process confined to w CPUs)" if confined else "local (RAYON_NUM_THREADS = w only)")
     print(f"sweep benchmark: {args.points} points, case IV, synthetic-100m, 1.21 m/s, "
           f"fs {args.fs:g} Hz; {kind}; {os.cpu_count()} cores")
     results = {}

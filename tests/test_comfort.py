@@ -121,27 +121,30 @@ def test_digital_filter_sines_within_2_percent(name, fs, method):
 
 @pytest.mark.parametrize("name", ["Wk", "Wd", "Wf", "Wb"])
 def test_default_padding_outlasts_the_impulse_response(name):
-    # the default zero padding is the time in which the slowest pole decays by e^-36 ...
+    # the slowest pole decays by e^-36 within impulse_decay_time; the default padding is the
+    # longer of that and 60 s (101 s for Wf, whose high-pass is at 0.08 Hz)
     fs = 500.0
-    pad = c.impulse_decay_time(name)
     slowest = min(-np.roots(den).real.max() for _, den in c._sections(name))
-    assert pad == pytest.approx(36.0 / slowest)
-    # ... and the weighted record then hardly depends on it: against a padding five times as
-    # long, the weighted RMS and VDV agree to 1e-6 and each sample to 5e-5 of the peak (the
-    # spectrum is cut at fs/2, which leaves the FFT realisation a slowly decaying tail;
-    # measured 1.7e-5 for Wk), on a record that ends in a step (the longest tail) and on noise
+    assert c.impulse_decay_time(name) == pytest.approx(36.0 / slowest)
+    pad = c.default_pad(name)
+    assert pad == max(60.0, 36.0 / slowest)
+    assert (pad > 100.0) == (name == "Wf")
+    # the weighted record then hardly depends on it: against a padding five times as long, the
+    # weighted RMS and VDV agree to 1e-6 and each sample to 1e-5 of the peak (the spectrum is
+    # cut at fs/2, which leaves the FFT realisation a slowly decaying tail; measured 3e-6 for
+    # Wk), on a record that ends in a step (the longest tail) and on noise
     rng = np.random.default_rng(5)
     n = int(30 * fs)
     step = np.r_[np.zeros(n // 2), np.ones(n - n // 2)]
     for x in (step, rng.standard_normal(n)):
         y = c.weight(x, fs, name)
         y_long = c.weight(x, fs, name, pad=5 * pad)
-        assert np.max(np.abs(y - y_long)) < 5e-5 * np.max(np.abs(y_long))
+        assert np.max(np.abs(y - y_long)) < 1e-5 * np.max(np.abs(y_long))
         assert c.rms(y) == pytest.approx(c.rms(y_long), rel=1e-6)
         assert c.vdv(y, fs, None) == pytest.approx(c.vdv(y_long, fs, None), rel=1e-6)
     # while a padding much shorter than the impulse response wraps the step's tail round
     y_long = c.weight(step, fs, name, pad=5 * pad)
-    y_short = c.weight(step, fs, name, pad=0.05 * pad)
+    y_short = c.weight(step, fs, name, pad=0.05 * c.impulse_decay_time(name))
     assert np.max(np.abs(y_short - y_long)) > 1e-3 * np.max(np.abs(y_long))
 
 

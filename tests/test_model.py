@@ -229,10 +229,9 @@ def test_the_axle_rate_tolerance_factor_goes_with_the_default_tolerances():
     loose = run(valve9="closed", solver=tr.SolverOptions(rtol=1e-4, axle_tol_factor=1.0))
     assert s10["rtol"] == s1["rtol"] == 1e-5
     assert loose["n_steps"] < s10["n_steps"] < s1["n_steps"]
-    # the front axle is rigid in cases I-III: no factor to apply, the same steps either way
-    a = run(case="III")
-    b = run(case="III", solver=tr.SolverOptions(rtol=1e-5, atol=2e-7))
-    assert a["n_steps"] == b["n_steps"]
+    # the front axle is rigid in cases I-III: no factor applies, and none is reported
+    assert run(case="III")["axle_tol_factor"] == 1.0
+    assert run(case="III", solver=tr.SolverOptions(axle_tol_factor=5.0))["axle_tol_factor"] == 1.0
     for bad in (0.0, -1.0, float("nan"), 1e7, "3"):
         with pytest.raises(ParameterError, match="axle_tol_factor"):
             tr.SolverOptions(axle_tol_factor=bad)

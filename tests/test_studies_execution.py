@@ -109,11 +109,12 @@ def test_killed_study_resumes_with_one_row_per_point(tmp_path):
                                   clean.table.seat_wk_rms.to_numpy())
 
 
-def test_the_local_executor_keeps_one_chunk_more_in_flight_than_cores():
-    # so that the core's threads never wait while every chunk is in its Python-side metrics
+def test_the_local_executor_keeps_a_chunk_more_in_flight_than_the_cores_it_feeds():
+    # so that the core's threads do not wait while every chunk is in its Python-side metrics,
+    # and not more than three (each chunk in flight holds its runs' histories)
     from tractor_ride.studies.executor import LocalExecutor
 
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    assert LocalExecutor().jobs == cores + 1
+    assert LocalExecutor().jobs == (2 if cores == 1 else 3)
     assert LocalExecutor(1).jobs == 1 and LocalExecutor(5).jobs == 5
     assert LocalExecutor().default_chunk(1000) == max(2 * cores, 8)

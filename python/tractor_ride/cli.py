@@ -63,7 +63,8 @@ def _parents():
     g = cluster.add_argument_group("parallel options")
     g.add_argument("--cluster", metavar="ADDRESS", help="Dask scheduler address "
                    "(tcp://host:8786); default local")
-    g.add_argument("--jobs", type=int, metavar="N", help="parallel workers (default all cores)")
+    g.add_argument("--jobs", type=int, metavar="N",
+                   help="chunks of runs in flight (default 3; each chunk runs on all cores)")
     return common, run, cluster
 
 

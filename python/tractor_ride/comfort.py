@@ -24,12 +24,12 @@ Digital realisation
 (``method="fft"``) it multiplies the spectrum of the zero-padded record by the analogue response
 at each FFT frequency: the magnitude and phase are the analogue weighting's (measured within
 0.1 % on sines up to fs/5), the cost one FFT pair, about 4x less than the filter below on an
-88-s record at 500 Hz; the padding outlasts the impulse response (by default the time in which
-the weighting's slowest pole decays by e^-36: 20 s for Wk, 101 s for Wf;
-:func:`impulse_decay_time`), so that the convolution does not wrap round: a padding five times as
-long changes the weighted RMS and VDV by less than 1e-6 and no sample by more than 5e-5 of the
-peak (tests/test_comfort.py; the spectrum is cut at fs/2, which leaves the realisation a slowly
-decaying tail: 1.7e-5 of the peak for Wk at 500 Hz, 3e-6 with the earlier fixed 60 s). ``method="bilinear"`` is the causal recursive realisation:
+88-s record at 500 Hz; the padding (by default 60 s, or longer where the weighting's slowest
+pole needs it to decay by e^-36: 101 s for Wf; :func:`impulse_decay_time`) outlasts the impulse
+response, so that the convolution does not wrap round: a padding five times as long changes the
+weighted RMS and VDV by less than 1e-6 and no sample by more than 1e-5 of the peak
+(tests/test_comfort.py; the spectrum is cut at fs/2, which leaves the realisation a slowly
+decaying tail: 3e-6 of the peak for Wk at 500 Hz with 60 s, 1.7e-5 with 20 s). ``method="bilinear"`` is the causal recursive realisation:
 it up-samples the signal by ``oversample`` (8) with a polyphase anti-imaging filter (:func:`scipy.signal.resample_poly`),
 filters it with the bilinear transform of the analogue zeros and poles at the raised rate
 (second-order sections, :func:`scipy.signal.sosfilt`) and decimates back. With 8x over-sampling
@@ -52,7 +52,7 @@ from scipy import signal as _sig
 from .errors import ParameterError
 
 __all__ = [
-    "WEIGHTINGS", "weighting_response", "impulse_decay_time", "weight", "rms", "weighted_rms", "running_rms", "mtvv",
+    "WEIGHTINGS", "weighting_response", "impulse_decay_time", "default_pad", "weight", "rms", "weighted_rms", "running_rms", "mtvv",
     "vdv", "crest_factor", "evdv", "BasicMethodCheck", "basic_method_check", "AXIS_FACTORS",
     "vector_sum", "daily_exposure_a8", "vdv_exposure", "exposure_limits", "EAV_A8", "ELV_A8",
     "EAV_VDV", "ELV_VDV", "COMFORT_BANDS", "comfort_band", "seat", "ride_summary",
@@ -174,6 +174,12 @@ def impulse_decay_time(name: str = "Wk", decades: float = 36.0 / math.log(10.0))
     return float(math.log(10.0) * decades / min(rates))
 
 
+def default_pad(name: str = "Wk") -> float:
+    """Default zero padding [s] of :func:`weight`: the longer of 60 s and
+    :func:`impulse_decay_time`."""
+    return max(60.0, impulse_decay_time(name))
+
+
 def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversample: int = 8,
            pad: float | None = None) -> np.ndarray:
     """Frequency-weighted time history (digital realisation of :func:`weighting_response`).
@@ -196,8 +202,8 @@ def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversamp
         Internal over-sampling factor [-] of the bilinear filter (>= 1; default 8).
     pad : float, optional
         Zeros appended before the FFT [s] (``"fft"``), longer than the weighting's impulse
-        response so that the convolution does not wrap; default :func:`impulse_decay_time`
-        (20 s for Wk and Wd, 101 s for Wf).
+        response so that the convolution does not wrap; default the longer of 60 s and
+        :func:`impulse_decay_time` (60 s for Wk and Wd, 101 s for Wf).
 
     Returns
     -------
@@ -212,7 +218,7 @@ def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversamp
     _check_name(name)
     x = x - x.mean()
     if method == "fft":
-        pad = impulse_decay_time(name) if pad is None else _check_positive(pad, "pad", "s")
+        pad = default_pad(name) if pad is None else _check_positive(pad, "pad", "s")
         from scipy import fft as _fft
 
         n = _fft.next_fast_len(x.size + int(math.ceil(pad * fs)), real=True)

@@ -13,7 +13,7 @@ use crate::kinematics::*;
 use crate::mass::TreeMass;
 use crate::road::RoadInput;
 use crate::solver::events::regime_of;
-use crate::strut::{direction, evaluate_with as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stop_at, stop_energy, Stop, StrutState};
+use crate::strut::{direction, evaluate_with as strut_eval, gas_energy, gas_volume, gas_volumes_implicit, lugre_implicit, stage_valve9_flow, stop_at, stop_energy, Stop, StrutState};
 use crate::vec2::{dot, norm, scale, sub, V2};
 
 pub const NY: usize = 21;
@@ -818,10 +818,8 @@ impl Model {
                     })
                 }
             }
-            // the valve-9 flow of the solved loop equation (V_A' = -(A_1 sdot - q_9) =
-            // (V_A - c_a)/g): the strut need not solve it again
-            if p.r_9.is_finite() && g > 0.0 {
-                let q_9 = p.a1 * sdot + (y[Y_VA] - c_a) / g;
+            // the valve-9 flow of the solved loop equation: the strut need not solve it again
+            if let Some(q_9) = stage_valve9_flow(p, sdot, c_a, y[Y_VA], g) {
                 return self.finish_with(t, y, road, &k, dy, lock, Some(q_9)).map(|f| f.regime);
             }
         }

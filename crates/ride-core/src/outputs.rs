@@ -8,7 +8,8 @@
 //! and load metrics use) takes [`Model::outputs_lean`]: the few points those need, without the
 //! Jacobians of the other bodies and without the strut, mount, seat and lift forces; a run
 //! that records others takes [`Model::outputs_all`], the same points and the force elements'
-//! ends. Both give the values of [`Model::outputs_with`] bit for bit (the tests below).
+//! ends. Both give the values of [`Model::outputs_with`] bit for bit
+//! (`crates/ride-core/tests/outputs_pointwise.rs`).
 
 use crate::kinematics::*;
 use crate::model::{link_frame, tyre_force, Forces, Kin, Model, ModelError, Y_EF, Y_ER, Y_VA, Y_VB};

@@ -184,7 +184,9 @@ impl Default for RunOptions {
 /// oil transfer through valve 9 ([`Model::transfer_rate`] > 0) and Dopri5 otherwise; a
 /// tolerance <= 0 becomes the method's default for the accuracy asked ([`RTOL_DOPRI5`],
 /// [`RTOL_ARK4`] for time histories, [`RTOL_DOPRI5_METRICS`], [`RTOL_ARK4_METRICS`] for run
-/// metrics; atol = rtol [`ATOL_PER_RTOL`]).
+/// metrics; atol = rtol [`ATOL_PER_RTOL`]), and with them the tolerance factor of the axle rate
+/// ([`AXLE_TOL_DOPRI5`], ...; 1 with the tolerances given unless set, and 1 without the front
+/// suspension).
 pub fn resolve(model: &Model, o: &RunOptions) -> RunOptions {
     let mut r = o.clone();
     if r.method == Method::Auto {
@@ -199,7 +201,10 @@ pub fn resolve(model: &Model, o: &RunOptions) -> RunOptions {
             (false, Accuracy::Metrics) => RTOL_DOPRI5_METRICS,
         };
     }
-    if !(r.axle_tol_factor > 0.0) {
+    if !model.switches().front_suspension {
+        // a rigid axle has no rate of its own: no factor applies
+        r.axle_tol_factor = 1.0;
+    } else if !(r.axle_tol_factor > 0.0) {
         r.axle_tol_factor = match (defaulted, r.method, r.accuracy) {
             (false, _, _) | (true, Method::Rk4, _) => 1.0,
             (true, Method::Ark4, Accuracy::Histories) => AXLE_TOL_ARK4,
@@ -265,7 +270,7 @@ pub fn atol_vector(model: &Model, atol: f64) -> Vec<f64> {
 /// the 50-s valve-closed run).
 pub const AXLE_TOL_DOPRI5: f64 = 10.0;
 /// The same for [`Method::Ark4`] for time histories (10 let one fast friction reversal of the
-/// 40-s valve-open run differ from the converged run by 0.9 % of the RMS; 3: 0.4 %).
+/// 40-s valve-open run differ from the converged run by 0.92 % of the RMS; 3: 0.44 %).
 pub const AXLE_TOL_ARK4: f64 = 3.0;
 /// The same for [`Method::Dopri5`] for run metrics (10 let the metrics of the 1-mm orifice
 /// runs, where the method runs at its stability limit on the axle, drift by 0.09 %; 3: 0.05 %).

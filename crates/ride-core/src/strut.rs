@@ -118,9 +118,10 @@ pub fn seal_friction(p: &StrutParams, sdot: f64) -> f64 {
 #[inline]
 pub fn stribeck(p: &StrutParams, v: f64) -> f64 {
     let x2 = (v / p.v_s) * (v / p.v_s);
-    // beyond x^2 = 708 exp(-x^2) is subnormal or zero and F_c + (F_s - F_c) exp(-x^2) is F_c
-    // to the last bit (for any F_c > 1e-290 N); libm's underflow path is slow
-    if x2 > 708.0 {
+    // beyond x^2 = 708, exp(-x^2) < 3.3e-308 and F_c + (F_s - F_c) exp(-x^2) rounds to F_c to
+    // the last bit for any F_c > 0 (with F_s < 1e290 F_c); libm's path near underflow is slow.
+    // (F_c = 0 keeps the computed value.)
+    if x2 > 708.0 && p.f_c > 0.0 {
         return p.f_c;
     }
     p.f_c + (p.f_s - p.f_c) * (-x2).exp()
@@ -390,6 +391,26 @@ pub fn evaluate(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: f64, 
     evaluate_with(p, s, sdot, v_a, v_b, z, stop, dir, held, None)
 }
 
+/// Smallest stage coefficient g [s] for which [`stage_valve9_flow`] takes the flow from the
+/// solved volumes: the cancellation in (V_A - c_A)/g costs about an ulp of the volume over g
+/// (5e-20 m^3 / 1e-5 s = 5e-15 m^3/s, 3e-9 of the piston's displacement rate at 1 mm/s); the
+/// ARK4 stages of a ride run have g = h/4 of about 1e-4 to 1e-3 s.
+pub const STAGE_FLOW_MIN_G: f64 = 1e-5;
+
+/// The valve-9 flow [m^3/s] of an implicit stage whose gas volumes [`gas_volumes_implicit`]
+/// solved (strut rate `sdot` [m/s], known part `c_a` and solution `v_a` of V_A [m^3], stage
+/// coefficient `g` [s]): from V_A' = -(A_1 sdot - q_9) = (V_A - c_A)/g, the flow of the loop
+/// equation at the solved pressures to the solve's tolerance. None (solve it from the pressures,
+/// [`valve9_flow`]) with valve 9 closed or for g below [`STAGE_FLOW_MIN_G`].
+#[inline]
+pub fn stage_valve9_flow(p: &StrutParams, sdot: f64, c_a: f64, v_a: f64, g: f64) -> Option<f64> {
+    if p.r_9.is_finite() && g >= STAGE_FLOW_MIN_G {
+        Some(p.a1 * sdot + (v_a - c_a) / g)
+    } else {
+        None
+    }
+}
+
 /// [`evaluate`] with the valve-9 flow `q_9` [m^3/s] given when known (an implicit stage has
 /// just solved the loop equation for it, [`gas_volumes_implicit`]), else solved from the
 /// pressures ([`valve9_flow`]).
@@ -465,20 +486,36 @@ mod tests {
                         let ra = va - c_a - g * (-st.q_a);
                         let rb = vb - c_b - g * st.q_b;
                         assert!(ra.abs() < 1e-11 * (c_a + c_b) && rb.abs() < 1e-11 * (c_a + c_b), "{a9} {sdot} {g}: {ra:e} {rb:e}");
-                        // the valve-9 flow the stage passes on (Model::implicit_stage: from the
-                        // solved volumes) is the loop equation's at the solved pressures
-                        if p.r_9.is_finite() {
-                            let q9 = p.a1 * sdot + (va - c_a) / g;
-                            let with = evaluate_with(&p, 0.0, sdot, va, vb, 0.0, Stop::Free, direction(sdot), false, Some(q9));
-                            // within the solve's tolerance on the volumes (1e-12 of their total) over g
-                            let tol = 2e-12 * (c_a + c_b) / g + 1e-12 * st.q_9.abs();
-                            assert!((q9 - st.q_9).abs() < tol, "{a9} {sdot} {g}: q9 {q9:e} vs {:e}", st.q_9);
-                            assert!((with.force - st.force).abs() < 1e-6 * st.force.abs().max(1.0), "{} vs {}", with.force, st.force);
-                        }
+
                         // any start, near or far, reaches the same solution
                         for guess in [va * (1.0 + 1e-6), 0.5 * (c_a + c_b), -1.0, 1.0] {
                             let (va2, vb2) = gas_volumes_implicit(&p, sdot, c_a, c_b, g, guess).unwrap();
                             assert!((va2 - va).abs() < 1e-11 * (c_a + c_b) && (vb2 - vb).abs() < 1e-11 * (c_a + c_b), "start {guess}");
+                        }
+                    }
+                }
+            }
+        }
+        // the valve-9 flow a stage passes on (Model::implicit_stage: from the solved volumes) is
+        // the loop equation's at the solved pressures, to 1e-8 of the flow scale, down to the
+        // smallest g it is used for; below, and with valve 9 closed, it is not used
+        for &a9 in &[0.0, std::f64::consts::PI * 0.003f64.powi(2) / 4.0, std::f64::consts::PI * 0.005f64.powi(2) / 4.0] {
+            let p = params(a9);
+            for &sdot in &[0.0, 1e-5, 0.03, -0.2, 0.6] {
+                for &(c_a, c_b) in &[(2.6e-4, 2.6e-4), (2.2e-4, 3.1e-4)] {
+                    for &g in &[1e-12, 1e-9, 1e-6, 0.99e-5, STAGE_FLOW_MIN_G, 1e-4, 1e-3, 0.05] {
+                        let (va, vb) = gas_volumes_implicit(&p, sdot, c_a, c_b, g, f64::NAN).unwrap();
+                        let solved = evaluate(&p, 0.0, sdot, va, vb, 0.0, Stop::Free, direction(sdot), false);
+                        match stage_valve9_flow(&p, sdot, c_a, va, g) {
+                            None => assert!(a9 == 0.0 || g < STAGE_FLOW_MIN_G, "{a9} {g}"),
+                            Some(q9) => {
+                                assert!(a9 > 0.0 && g >= STAGE_FLOW_MIN_G);
+                                // the flow scale: the piston's displacement rate at 1 mm/s
+                                let scale = solved.q_9.abs().max(p.a1 * 1e-3);
+                                assert!((q9 - solved.q_9).abs() < 1e-8 * scale, "{a9} {sdot} {g}: {q9:e} vs {:e}", solved.q_9);
+                                let with = evaluate_with(&p, 0.0, sdot, va, vb, 0.0, Stop::Free, direction(sdot), false, Some(q9));
+                                assert!((with.force - solved.force).abs() < 1e-6, "{} vs {} N", with.force, solved.force);
+                            }
                         }
                     }
                 }

@@ -37,11 +37,14 @@ fn configurations() -> Vec<(&'static str, Switches, f64)> {
         v.push((c, Switches::case(c).unwrap(), 7.068583470577034e-06));
     }
     v.push(("IV valve 9 closed", iv, 0.0));
-    v.push(("IV without LuGre", Switches { lugre: false, ..iv }, 0.0));
-    v.push(("IV without friction", Switches { friction: false, ..iv }, 0.0));
-    v.push(("IV without implement", Switches { implement: false, ..iv }, 0.0));
-    v.push(("IV without cabin suspension", Switches { cabin_suspension: false, ..iv }, 0.0));
-    v.push(("front suspension only", Switches { cabin_suspension: false, implement: false, ..iv }, 0.0));
+    // each switched-off variant with valve 9 closed and at 3 mm (the valve-9 flow channel moves)
+    for a9 in [0.0, 7.068583470577034e-06] {
+        v.push(("IV without LuGre", Switches { lugre: false, ..iv }, a9));
+        v.push(("IV without friction", Switches { friction: false, ..iv }, a9));
+        v.push(("IV without implement", Switches { implement: false, ..iv }, a9));
+        v.push(("IV without cabin suspension", Switches { cabin_suspension: false, ..iv }, a9));
+        v.push(("front suspension only", Switches { cabin_suspension: false, implement: false, ..iv }, a9));
+    }
     v
 }
 
@@ -108,7 +111,37 @@ fn lean_and_pointwise_outputs_are_the_full_outputs() {
         }
         model.outputs_all(1.5, &y, &[0.0; 8], &road, None, &mut b).unwrap();
         let moved = (0..NCH).filter(|&c| a[c] != b[c]).count();
-        assert!(moved >= 4, "{name}: {moved} channels moved: {a:?} {b:?}");
+        assert!(moved >= 6, "{name}: {moved} channels moved: {a:?} {b:?}");
     }
-    assert_eq!(compared, 2000);
+    assert_eq!(compared, 200 * 15);
+}
+
+#[test]
+fn a_hitch_that_cannot_close_is_an_error_of_every_output_path() {
+    // the CF700 links close at every lower-link angle; with a 0.25 m top link the loop opens
+    // when B moves too near or too far from C
+    let mut m = params();
+    m.insert("hitch.upper_link_length".into(), 0.25);
+    let model = Model::new(Config::new(&m, Switches::case("III").unwrap(), 2.0).unwrap()).unwrap();
+    let road = RoadInput::flat();
+    let y0 = model.initial_state();
+    let mut out = [0.0; NCH];
+    let (mut failed, mut closed) = (0, 0);
+    for k in -30..=30 {
+        let mut y = y0;
+        y[7] = 0.1 * k as f64;
+        let full = model.outputs_with(0.5, &y, &[0.0; 8], &road, None, &mut out);
+        let all = model.outputs_all(0.5, &y, &[0.0; 8], &road, None, &mut out);
+        let lean = model.outputs_lean(0.5, &y, &[0.0; 8], &road, None, true, &mut out);
+        assert_eq!(all.is_err(), full.is_err(), "{}", y[7]);
+        assert_eq!(lean.is_err(), full.is_err(), "{}", y[7]);
+        if let Err(e) = full {
+            assert_eq!(e.quantity, "lower_link_angle");
+            assert_eq!(all.unwrap_err().quantity, "lower_link_angle");
+            failed += 1;
+        } else {
+            closed += 1;
+        }
+    }
+    assert!(failed > 0 && closed > 0, "{failed} open, {closed} closed");
 }

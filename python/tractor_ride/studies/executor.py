@@ -7,9 +7,9 @@ parameter set, speed, case) that share one road and one set of run settings. A c
 returns one record per task with its metrics or its error. Executors only decide *where*
 chunks run:
 
-* :class:`LocalExecutor` - ``jobs`` chunks in flight in threads of this process (default: the
-  cores this process may use, plus one), so that the Python-side metric work of a finished chunk
-  overlaps the core's integration of the others and the core's threads never wait for it. The
+* :class:`LocalExecutor` - ``jobs`` chunks in flight in threads of this process (default 3, 2 on
+  one core), so that the Python-side metric work of a finished chunk overlaps the core's
+  integration of the others and the core's threads do not wait for it. The
   core's own thread pool uses all cores (``RAYON_NUM_THREADS`` caps it; read once per process).
 * :class:`DaskExecutor` - chunks submitted to a ``distributed`` cluster (a scheduler address
   ``"tcp://host:8786"`` or a ``distributed.Client``); the road is scattered once to every
@@ -169,14 +169,16 @@ def _usable_cores() -> int:
 class LocalExecutor:
     """Run chunks in ``jobs`` threads of this process (each chunk parallel in the core).
 
-    ``jobs`` is the number of chunks in flight; default the cores this process may use plus
-    one (with two in flight on two cores, the core's threads waited while both chunks were in
-    their Python-side metrics: 1.89 of 2 cores busy)."""
+    ``jobs`` is the number of chunks in flight; default 3 (2 on one core): with two in flight
+    on two cores the core's threads waited while both chunks were in their Python-side metrics
+    (1.89 of 2 cores busy; 1.92 with three). Not more by default: each chunk in flight holds the
+    time histories of its runs until their metrics are taken, and a chunk has at least twice as
+    many runs as there are cores."""
 
     name = "local"
 
     def __init__(self, jobs: int | None = None):
-        self.jobs = max(1, int(jobs)) if jobs else _usable_cores() + 1
+        self.jobs = max(1, int(jobs)) if jobs else min(_usable_cores(), 2) + 1
 
     def default_chunk(self, n: int) -> int:
         cores = _usable_cores()

@@ -489,8 +489,8 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
     cluster : str or distributed.Client, optional
         Dask scheduler address ``"tcp://host:port"`` or a client; default: local threads.
     jobs : int, optional
-        Local executor: chunks in flight (default: the usable cores plus one); each chunk runs
-        in parallel in the core.
+        Local executor: chunks in flight (default 3, 2 on one core); each chunk runs in parallel
+        in the core.
     progress : callable(done, total), optional
         Called with the number of distinct runs finished (stored ones included) and in all.
     duration, fs, **switches
