@@ -17,8 +17,8 @@
 //! Eliminating the leaves first leaves no fill-in: with the Schur complement
 //! S = K - B^T D^-1 B, the solution of M x = r is x_base = S^-1 (r_base - B^T D^-1 r_leaf) and
 //! x_leaf = D^-1 (r_leaf - B x_base) (block Gaussian elimination; Golub & Van Loan, "Matrix
-//! Computations", 4th ed., section 3.2.10). It costs 5 divisions and a 3 x 3 Cholesky
-//! factorisation instead of an 8 x 8 one. The body rows arrive as [`TRow`]s, which cannot hold
+//! Computations", 4th ed., section 3.2.10). It costs 5 divisions and a 3 x 3 L D L^T
+//! factorisation (section 4.1.2) instead of an 8 x 8 one. The body rows arrive as [`TRow`]s, which cannot hold
 //! two leaves, so the structure is enforced where the rows are built.
 
 use crate::kinematics::{TRow, NB, NO_LEAF, NQ};
@@ -126,7 +126,7 @@ impl TreeMass {
         m
     }
 
-    /// Solve M x = r in place (r becomes x) by eliminating the leaves, then a Cholesky
+    /// Solve M x = r in place (r becomes x) by eliminating the leaves, then an L D L^T
     /// factorisation of the 3 x 3 Schur complement; false if M is not positive definite (a
     /// leaf diagonal or a pivot of the Schur complement is not positive).
     #[inline]
@@ -148,31 +148,33 @@ impl TreeMass {
                 rb[a] -= t[a] * r[NB + l];
             }
         }
-        // Cholesky of the Schur complement S = L L^T, then L y = rb, L^T x = y
-        let l00 = s[0][0];
-        if !(l00 > 0.0) {
+        // S = L D L^T (unit lower L; Golub & Van Loan 4.1.2), then L y = rb, D z = y, L^T x = z:
+        // three divisions on the critical path, where Cholesky had three square roots and nine
+        // divisions; a pivot d_i <= 0 means S (and M) is not positive definite
+        let d0 = s[0][0];
+        if !(d0 > 0.0) {
             return false;
         }
-        let l00 = l00.sqrt();
-        let l10 = s[1][0] / l00;
-        let l20 = s[2][0] / l00;
-        let p11 = s[1][1] - l10 * l10;
-        if !(p11 > 0.0) {
+        let i0 = 1.0 / d0;
+        let (l10, l20) = (s[1][0] * i0, s[2][0] * i0);
+        let d1 = s[1][1] - l10 * s[1][0];
+        if !(d1 > 0.0) {
             return false;
         }
-        let l11 = p11.sqrt();
-        let l21 = (s[2][1] - l20 * l10) / l11;
-        let p22 = s[2][2] - l20 * l20 - l21 * l21;
-        if !(p22 > 0.0) {
+        let i1 = 1.0 / d1;
+        let e21 = s[2][1] - l20 * s[1][0];
+        let l21 = e21 * i1;
+        let d2 = s[2][2] - l20 * s[2][0] - l21 * e21;
+        if !(d2 > 0.0) {
             return false;
         }
-        let l22 = p22.sqrt();
-        let y0 = rb[0] / l00;
-        let y1 = (rb[1] - l10 * y0) / l11;
-        let y2 = (rb[2] - l20 * y0 - l21 * y1) / l22;
-        let x2 = y2 / l22;
-        let x1 = (y1 - l21 * x2) / l11;
-        let x0 = (y0 - l10 * x1 - l20 * x2) / l00;
+        let i2 = 1.0 / d2;
+        let y0 = rb[0];
+        let y1 = rb[1] - l10 * y0;
+        let y2 = rb[2] - l20 * y0 - l21 * y1;
+        let x2 = y2 * i2;
+        let x1 = y1 * i1 - l21 * x2;
+        let x0 = y0 * i0 - l10 * x1 - l20 * x2;
         r[0] = x0;
         r[1] = x1;
         r[2] = x2;
