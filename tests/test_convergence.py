@@ -128,7 +128,7 @@ def test_linearisation_keeps_every_live_state():
 @pytest.mark.parametrize("valve9", ["closed", "open"])
 def test_metric_tolerances_keep_every_metric_converged(road, valve9):
     # the studies' default (SolverOptions(accuracy="metrics")): each metric of comfort() within
-    # 0.1 % of a converged run and of a run at half the tolerances (measured: 0.051 %)
+    # 0.1 % of a converged run and of a run at half the tolerances (measured: 0.017 %)
     study = tr.SolverOptions(accuracy="metrics")
     kw = dict(case="IV", valve9=valve9, duration=30.0, channels=tr.METRIC_CHANNELS, states=False)
     a = tr.simulate(None, road, 1.21, solver=study, **kw)
@@ -141,5 +141,7 @@ def test_metric_tolerances_keep_every_metric_converged(road, valve9):
     for k in mr:
         assert abs(m[k] - mr[k]) < 1e-3 * abs(mr[k]), k
         assert abs(m[k] - mh[k]) < 1e-3 * abs(mh[k]), k
-    # and it is worth it: fewer steps than the defaults for time histories
-    assert used["n_steps"] < 0.8 * tr.simulate(None, road, 1.21, **kw).meta["solver"]["n_steps"]
+    # and it is worth it: fewer steps than the tolerances for time histories, with the same
+    # weight on the axle rate (measured 0.65 closed, 0.53 open)
+    same_axle = tr.SolverOptions(axle_tol_factor=used["axle_tol_factor"])
+    assert used["n_steps"] < 0.8 * tr.simulate(None, road, 1.21, solver=same_axle, **kw).meta["solver"]["n_steps"]

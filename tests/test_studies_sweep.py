@@ -172,7 +172,7 @@ def test_the_inputs_hash_holds_the_tolerances_a_run_uses():
     assert key(tr.SolverOptions())["default_rtol"] == {"dopri5": 1e-5, "ark4": 7e-7}
     assert key(tr.SolverOptions()) != key(None)
     # the axle-rate tolerance factor of the defaults is keyed with them; given, it is an option
-    assert key(None)["default_axle_tol_factor"] == {"dopri5": 3.0, "ark4": 10.0}
+    assert key(None)["default_axle_tol_factor"] == {"dopri5": 1.0, "ark4": 10.0}
     assert key(tr.SolverOptions())["default_axle_tol_factor"] == {"dopri5": 10.0, "ark4": 3.0}
     assert key(tr.SolverOptions(accuracy="metrics", axle_tol_factor=2.0)) != key(None)
     assert "default_axle_tol_factor" not in key(tr.SolverOptions(accuracy="metrics", axle_tol_factor=2.0))

@@ -102,13 +102,13 @@ class SolverOptions:
         What the default tolerances (rtol None) are chosen for: ``"histories"`` (default) the
         time histories, as above; ``"metrics"`` run metrics (RMS, VDV, MTVV, crest factor of
         ``Response.comfort()``): rtol 2e-4 for ``"dopri5"``, 2e-5 for ``"ark4"``, each metric
-        within about 0.05 % of a converged run (docs/model.md, section 8); the studies' default.
+        within about 0.02 % of a converged run (docs/model.md, section 8); the studies' default.
     axle_tol_factor : float, optional
         Factor on the tolerance of the axle rate [-] (docs/model.md, section 8, "The axle
         rate"): the strut and the tyre damp the axle within milliseconds, so its local errors
         fade before they reach the other states. Default: with the default tolerances (rtol
         None) the method's for the accuracy asked (``_core.AXLE_TOL_DEFAULTS``: 10 for
-        ``"dopri5"`` and 3 for ``"ark4"`` for time histories, 3 and 10 for metrics), with
+        ``"dopri5"`` and 3 for ``"ark4"`` for time histories, 1 and 10 for metrics), with
         tolerances given 1. The factor a run used is in ``res.meta["solver"]``.
     """
 

@@ -152,7 +152,7 @@ pub enum Accuracy {
     /// RMS at any sample ([`RTOL_DOPRI5`], [`RTOL_ARK4`]).
     Histories,
     /// Run metrics (RMS, VDV, MTVV, crest factor of the channels of a study): each within
-    /// about 0.05 % of a converged run ([`RTOL_DOPRI5_METRICS`], [`RTOL_ARK4_METRICS`]).
+    /// about 0.02 % of a converged run ([`RTOL_DOPRI5_METRICS`], [`RTOL_ARK4_METRICS`]).
     Metrics,
 }
 
@@ -272,9 +272,11 @@ pub const AXLE_TOL_DOPRI5: f64 = 10.0;
 /// The same for [`Method::Ark4`] for time histories (10 let one fast friction reversal of the
 /// 40-s valve-open run differ from the converged run by 0.92 % of the RMS; 3: 0.44 %).
 pub const AXLE_TOL_ARK4: f64 = 3.0;
-/// The same for [`Method::Dopri5`] for run metrics (10 let the metrics of the 1-mm orifice
-/// runs, where the method runs at its stability limit on the axle, drift by 0.09 %; 3: 0.05 %).
-pub const AXLE_TOL_DOPRI5_METRICS: f64 = 3.0;
+/// The same for [`Method::Dopri5`] for run metrics: none. At 1-mm orifices the method runs at
+/// its stability limit on the axle and its steps do not fall with the factor, while 3 let the
+/// metrics drift by up to 0.07 % and 10 by 0.09 % (1: 0.009 %); it saved 10 % of the steps at
+/// 4 mm only.
+pub const AXLE_TOL_DOPRI5_METRICS: f64 = 1.0;
 /// The same for [`Method::Ark4`] for run metrics.
 pub const AXLE_TOL_ARK4_METRICS: f64 = 10.0;
 

@@ -72,7 +72,7 @@ class Settings:
 
 def study_solver():
     """Default solver options of a study: the default method with the tolerances chosen for run
-    metrics (``SolverOptions(accuracy="metrics")``: every metric within about 0.05 % of a
+    metrics (``SolverOptions(accuracy="metrics")``: every metric within about 0.02 % of a
     converged run, docs/model.md section 8). A study stores metrics, not time histories."""
     from ..model import SolverOptions
 
