@@ -215,10 +215,10 @@ def test_the_axle_rate_tolerance_factor_goes_with_the_default_tolerances():
     road = tr.road.iso8608("D", length=14.0, seed=4)
     kw = dict(duration=5.0, fs=50.0, channels=["seat_acc_z"], states=False)
     run = lambda **o: tr.simulate(None, road, 2.0, **kw, **o).meta["solver"]  # noqa: E731
-    assert _core.AXLE_TOL_DEFAULTS == {"histories": {"dopri5": 10.0, "ark4": 3.0},
+    assert _core.AXLE_TOL_DEFAULTS == {"histories": {"dopri5": 10.0, "ark4": 1.0},
                                        "metrics": {"dopri5": 1.0, "ark4": 10.0}}
     assert run(valve9="closed")["axle_tol_factor"] == 10.0
-    assert run(valve9="open")["axle_tol_factor"] == 3.0
+    assert run(valve9="open")["axle_tol_factor"] == 1.0
     assert run(valve9="closed", solver=tr.SolverOptions(accuracy="metrics"))["axle_tol_factor"] == 1.0
     assert run(valve9="open", solver=tr.SolverOptions(accuracy="metrics"))["axle_tol_factor"] == 10.0
     assert run(valve9="closed", solver=tr.SolverOptions(rtol=1e-5))["axle_tol_factor"] == 1.0

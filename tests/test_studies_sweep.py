@@ -173,7 +173,7 @@ def test_the_inputs_hash_holds_the_tolerances_a_run_uses():
     assert key(tr.SolverOptions()) != key(None)
     # the axle-rate tolerance factor of the defaults is keyed with them; given, it is an option
     assert key(None)["default_axle_tol_factor"] == {"dopri5": 1.0, "ark4": 10.0}
-    assert key(tr.SolverOptions())["default_axle_tol_factor"] == {"dopri5": 10.0, "ark4": 3.0}
+    assert key(tr.SolverOptions())["default_axle_tol_factor"] == {"dopri5": 10.0, "ark4": 1.0}
     assert key(tr.SolverOptions(accuracy="metrics", axle_tol_factor=2.0)) != key(None)
     assert "default_axle_tol_factor" not in key(tr.SolverOptions(accuracy="metrics", axle_tol_factor=2.0))
     # a study with the tolerances given keeps the key it had before the factor existed

@@ -108,7 +108,7 @@ class SolverOptions:
         rate"): the strut and the tyre damp the axle within milliseconds, so its local errors
         fade before they reach the other states. Default: with the default tolerances (rtol
         None) the method's for the accuracy asked (``_core.AXLE_TOL_DEFAULTS``: 10 for
-        ``"dopri5"`` and 3 for ``"ark4"`` for time histories, 1 and 10 for metrics), with
+        ``"dopri5"`` and 1 for ``"ark4"`` for time histories, 1 and 10 for metrics), with
         tolerances given 1. The factor a run used is in ``res.meta["solver"]``.
     """
 

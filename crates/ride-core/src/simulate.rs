@@ -269,9 +269,10 @@ pub fn atol_vector(model: &Model, atol: f64) -> Vec<f64> {
 /// the other rates its error estimate set nearly every step (96 % of the squared error norm of
 /// the 50-s valve-closed run).
 pub const AXLE_TOL_DOPRI5: f64 = 10.0;
-/// The same for [`Method::Ark4`] for time histories (10 let one fast friction reversal of the
-/// 40-s valve-open run differ from the converged run by 0.92 % of the RMS; 3: 0.44 %).
-pub const AXLE_TOL_ARK4: f64 = 3.0;
+/// The same for [`Method::Ark4`] for time histories: none. One fast friction reversal of the
+/// 40-s valve-open run is sensitive to it: halving the tolerances moved a channel there by
+/// 1.1 % of its RMS with 3, 0.7 % with 2, 0.3 % with 1.
+pub const AXLE_TOL_ARK4: f64 = 1.0;
 /// The same for [`Method::Dopri5`] for run metrics: none. At 1-mm orifices the method runs at
 /// its stability limit on the axle and its steps do not fall with the factor, while 3 let the
 /// metrics drift by up to 0.07 % and 10 by 0.09 % (1: 0.009 %); it saved 10 % of the steps at
