@@ -660,7 +660,8 @@ impl Model {
         let mut r = [0.0; NQ];
         r[QZ] = -c.m_b * c.g;
         // the rows of a body have the structure of docs/model.md section 5 (TreeMass::add_x)
-        // (the bodies of for_each_carried_body, written out: the closure was not inlined)
+        // (the bodies of for_each_carried_body, written out: through its closure, not inlined,
+        // the 50-s valve-closed run took 48.5 ms instead of 43.2 in rhs_bench)
         let g = c.g;
         add_body(&mut m, &mut r, g, &k.axle, None, c.m_e, 0.0);
         add_body(&mut m, &mut r, g, &k.cabin.o, Some((&k.cabin.ja, k.cabin.ga)), c.m_c, c.i_c);

@@ -282,13 +282,11 @@ pub const AXLE_TOL_DOPRI5_METRICS: f64 = 1.0;
 pub const AXLE_TOL_ARK4_METRICS: f64 = 10.0;
 
 /// Factors on the tolerance of each state ([`crate::solver::Options::tol_factor`]): 1 except
-/// the axle rate with the front suspension on (`axle`, the resolved
-/// [`RunOptions::axle_tol_factor`]).
-pub fn tol_factors(model: &Model, axle: f64) -> Vec<f64> {
+/// the axle rate (`axle`, the [`resolve`]d [`RunOptions::axle_tol_factor`], which is 1 without
+/// the front suspension).
+pub fn tol_factors(axle: f64) -> Vec<f64> {
     let mut v = vec![1.0; NY];
-    if model.switches().front_suspension {
-        v[NQ + QZE] = axle;
-    }
+    v[NQ + QZE] = axle;
     v
 }
 
@@ -334,7 +332,7 @@ pub fn run_from(model: &Model, road: &RoadInput, o: &RunOptions, y0: &[f64]) -> 
         method: o.method,
         rtol: o.rtol,
         atol: atol_vector(model, o.atol),
-        tol_factor: tol_factors(model, o.axle_tol_factor),
+        tol_factor: tol_factors(o.axle_tol_factor),
         h0: o.h,
         h_max: effective_h_max(model, o),
         h_min: 1e-13,

@@ -96,24 +96,11 @@ fn run_options(d: &HashMap<String, f64>, method: &str) -> PyResult<RunOptions> {
     Ok(o)
 }
 
-/// The default relative tolerances by accuracy and method: {"histories": {"dopri5": ..,
-/// "ark4": ..}, "metrics": {..}}.
-fn rtol_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+/// A table of the core's defaults by accuracy and method, {"histories": {"dopri5": ..,
+/// "ark4": ..}, "metrics": {..}}, from (dopri5, ark4) for histories and for metrics.
+fn by_accuracy(py: Python<'_>, histories: (f64, f64), metrics: (f64, f64)) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
-    for (acc, dopri5, ark4) in [("histories", RTOL_DOPRI5, RTOL_ARK4), ("metrics", RTOL_DOPRI5_METRICS, RTOL_ARK4_METRICS)] {
-        let m = PyDict::new(py);
-        m.set_item("dopri5", dopri5)?;
-        m.set_item("ark4", ark4)?;
-        d.set_item(acc, m)?;
-    }
-    Ok(d)
-}
-
-/// The default tolerance factors of the axle rate by accuracy and method (as
-/// [`rtol_defaults`]).
-fn axle_tol_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
-    let d = PyDict::new(py);
-    for (acc, dopri5, ark4) in [("histories", AXLE_TOL_DOPRI5, AXLE_TOL_ARK4), ("metrics", AXLE_TOL_DOPRI5_METRICS, AXLE_TOL_ARK4_METRICS)] {
+    for (acc, (dopri5, ark4)) in [("histories", histories), ("metrics", metrics)] {
         let m = PyDict::new(py);
         m.set_item("dopri5", dopri5)?;
         m.set_item("ark4", ark4)?;
@@ -359,8 +346,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", ride_core::VERSION)?;
     m.add("CHANNELS", CHANNELS.to_vec())?;
     m.add("LEAN_CHANNELS", LEAN_CHANNELS.iter().map(|i| CHANNELS[*i]).collect::<Vec<_>>())?;
-    m.add("RTOL_DEFAULTS", rtol_defaults(m.py())?)?;
-    m.add("AXLE_TOL_DEFAULTS", axle_tol_defaults(m.py())?)?;
+    // the default relative tolerances, and the axle-rate tolerance factors that go with them
+    m.add("RTOL_DEFAULTS", by_accuracy(m.py(), (RTOL_DOPRI5, RTOL_ARK4), (RTOL_DOPRI5_METRICS, RTOL_ARK4_METRICS))?)?;
+    m.add("AXLE_TOL_DEFAULTS", by_accuracy(m.py(), (AXLE_TOL_DOPRI5, AXLE_TOL_ARK4), (AXLE_TOL_DOPRI5_METRICS, AXLE_TOL_ARK4_METRICS))?)?;
     m.add("STATE_NAMES", STATE_NAMES.to_vec())?;
     m.add_class::<CoreModel>()?;
     m.add_function(wrap_pyfunction!(simulate_many, m)?)?;

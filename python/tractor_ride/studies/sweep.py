@@ -198,13 +198,16 @@ def _solver_key(solver) -> dict:
 
     key = asdict(solver)
     accuracy = key.pop("accuracy")
+    # a factor given is an option; left to the default it is keyed with the default tolerances
+    # only, so that a study with tolerances given keeps the hash it had before the factor
+    factor = key.pop("axle_tol_factor")
+    if factor is not None:
+        key["axle_tol_factor"] = factor
     if key["rtol"] is None and key["method"] != "rk4":
         key["accuracy"] = accuracy
         key["default_rtol"] = dict(_core.RTOL_DEFAULTS[accuracy])
-        if key["axle_tol_factor"] is None:
+        if factor is None:
             key["default_axle_tol_factor"] = dict(_core.AXLE_TOL_DEFAULTS[accuracy])
-    if key["axle_tol_factor"] is None:
-        del key["axle_tol_factor"]  # the hash of a study with tolerances given stays as before
     return key
 
 
