@@ -169,6 +169,8 @@ class SpatialReference:
         self.relax = sw.get("tyre_relaxation", True)
         self.fore_aft = sw.get("seat_fore_aft", True)
         self.cross = sw.get("cross_connected", False)
+        # the tyres touch in the wheels' planes, where their vertical force acts (docs section 13)
+        self.in_plane = sw.get("wheel_plane_contact", False)
         self.g = P["gravity.g"]
         c = lambda k: P[k] if self.damp else 0.0  # noqa: E731
         # geometry (docs sections 2, 12)
@@ -195,6 +197,8 @@ class SpatialReference:
         self.mount_lo = [[l_bf, yc + bf, hm], [l_bf, yc - bf, hm], [-l_br, yc + br, hm], [-l_br, yc - br, hm]]
         self.mount_hi = [[af, bf, hm - hc], [af, -bf, hm - hc], [-ar, br, hm - hc], [-ar, -br, hm - hc]]
         self.S = [-P["seat.position"], 0.0, hm - hc]
+        # the cabin end of the seat's lateral and fore-aft springs (docs section 15)
+        self.Sh = [self.S[0], 0.0, self.S[2] + P["seat.horizontal_spring_height"]]
         self.D0 = [self.Gc[0] + self.S[0], self.Gc[1] + self.S[1], self.Gc[2] + self.S[2] + 0.5]
         # hitch (docs section 2)
         lb = P["hitch.pivot_x"]
@@ -347,6 +351,7 @@ class SpatialReference:
         on_cab = lambda p: vadd(rc, matvec(Rc, p))  # noqa: E731
         Sw = on_cab(self.S)
         k["seat"] = Sw
+        k["seat_h"] = on_cab(self.Sh)
         dx = Q[XD] + self.D0[0] if self.fore_aft else Sw[0]
         k["driver"] = ([dx, Q[YD] + self.D0[1], Q[ZD] + self.D0[2]], None)
         k["hub"] = [on_ax(p) for p in self.front_hub] + [on_ch(p) for p in self.rear_hub]
@@ -354,8 +359,15 @@ class SpatialReference:
         # positions hub + R^T (0, 0, -r) of the carrier's attitude at this state)
         a = lambda x: x.a if isinstance(x, HD) else float(x)  # noqa: E731
         Re0, Rb0 = (np.array([[a(x) for x in row] for row in R]) for R in (Re, Rb))
-        k["ground"] = ([on_ax(list(np.asarray(p) + Re0.T @ [0.0, 0.0, -self.radius[i]])) for i, p in enumerate(self.front_hub)]
-                       + [on_ch(list(np.asarray(p) + Rb0.T @ [0.0, 0.0, -self.radius[2 + i]])) for i, p in enumerate(self.rear_hub)])
+        # in the wheel's plane (normal R e_y of the carrier): the disc's lowest point
+        # r (0, sin theta, -cos theta) from the hub for the carrier's roll theta
+        down = lambda th, r: ([0.0, r * math.sin(th), -r * math.cos(th)] if self.in_plane  # noqa: E731
+                              else [0.0, 0.0, -r])
+        th_e, th_b = a(Q[RE]), a(Q[RB])
+        k["ground"] = ([on_ax(list(np.asarray(p) + Re0.T @ down(th_e, self.radius[i]))) for i, p in enumerate(self.front_hub)]
+                       + [on_ch(list(np.asarray(p) + Rb0.T @ down(th_b, self.radius[2 + i]))) for i, p in enumerate(self.rear_hub)])
+        # the point whose vertical displacement deflects a tyre, where its vertical force acts
+        k["vertical"] = k["ground"] if self.in_plane else k["hub"]
         k["cyl_top"] = [on_ch(p) for p in self.cyl_top]
         k["cyl_bot"] = [on_ax(p) for p in self.cyl_bot]
         k["mount_lo"] = [on_ch(p) for p in self.mount_lo]
@@ -499,7 +511,7 @@ class SpatialReference:
         out, rates = [], {}
         up = lambda v: [0.0, 0.0, v]  # noqa: E731
         for i in range(4):
-            hub, hub0 = k["hub"][i], p0["hub"][i]
+            hub, hub0 = k["vertical"][i], p0["vertical"][i]
             zr, zrd = road_spline(t, road[0], road[1 + i])
             dl = zr - (val(hub[2]) - val(hub0[2]))
             dld = zrd - hub[2].c
@@ -539,14 +551,14 @@ class SpatialReference:
                 Fz = F0["mount"][i] + self.kmz[i] * sz + self.cmz[i] * (lo[2].c - hi[2].c)
                 Fy = self.kmy[i] * sy + self.cmy[i] * (lo[1].c - hi[1].c)
                 out += [(hi, [0.0, Fy, Fz]), (lo, [0.0, -Fy, -Fz])]
-        S, Dp = k["seat"], k["driver"][0]
-        S0, D0 = p0["seat"], p0["driver"][0]
-        comp = lambda a: (val(S[a]) - val(S0[a])) - (val(Dp[a]) - val(D0[a]))  # noqa: E731
-        rate = lambda a: S[a].c - Dp[a].c  # noqa: E731
-        Fs = [self.kdx * comp(0) + self.cdx * rate(0) if self.fore_aft else 0.0,
-              self.kdy * comp(1) + self.cdy * rate(1),
-              F0["seat"] + self.kd * comp(2) + self.cd * rate(2)]
-        out += [(Dp, Fs), (S, [-f for f in Fs])]
+        S, Sh, Dp = k["seat"], k["seat_h"], k["driver"][0]
+        S0, Sh0, D0 = p0["seat"], p0["seat_h"], p0["driver"][0]
+        comp = lambda P, P0, a: (val(P[a]) - val(P0[a])) - (val(Dp[a]) - val(D0[a]))  # noqa: E731
+        rate = lambda P, a: P[a].c - Dp[a].c  # noqa: E731
+        Fs = [self.kdx * comp(Sh, Sh0, 0) + self.cdx * rate(Sh, 0) if self.fore_aft else 0.0,
+              self.kdy * comp(Sh, Sh0, 1) + self.cdy * rate(Sh, 1),
+              F0["seat"] + self.kd * comp(S, S0, 2) + self.cd * rate(S, 2)]
+        out += [(Dp, Fs), (S, [0.0, 0.0, -Fs[2]]), (Sh, [-Fs[0], -Fs[1], 0.0])]
         if self.imp:
             L = k["lift_length"]
             T = F0["lift"] + self.kl * (val(L) - val(p0["lift_length"])) + self.cl * L.c
@@ -639,7 +651,7 @@ class SpatialReference:
         J = lambda p: np.array([x.b if isinstance(x, HD) else np.zeros(NQ) for x in p])  # noqa: E731
         cols, names = [], []
         for i in range(4):
-            cols.append(J(k["hub"][i])[2])
+            cols.append(J(k["vertical"][i])[2])
             names.append(("tyre", i))
         if self.fs:
             cols.append(sum(0.5 * (J(k["cyl_top"][j])[2] - J(k["cyl_bot"][j])[2]) for j in range(2)))
@@ -712,7 +724,7 @@ class SpatialReference:
                 E += 0.5 * wb @ (np.array(inertia) * wb)
         F0 = self.F0
         for i in range(4):
-            dl = -(val(k["hub"][i][2]) - val(p0["hub"][i][2]))
+            dl = -(val(k["vertical"][i][2]) - val(p0["vertical"][i][2]))
             E += F0["tyre"][i] * dl + 0.5 * self.kt[i] * dl * dl if F0["tyre"][i] + self.kt[i] * dl > 0 else -F0["tyre"][i] ** 2 / (2 * self.kt[i])
             E += 0.5 * self.kx[i] * y[Y_EX + i] ** 2 + 0.5 * self.ky[i] * y[Y_EY + i] ** 2
         if self.cab:
@@ -721,8 +733,9 @@ class SpatialReference:
                 sz = (val(lo[2]) - val(lo0[2])) - (val(hi[2]) - val(hi0[2]))
                 sy = (val(lo[1]) - val(lo0[1])) - (val(hi[1]) - val(hi0[1]))
                 E += F0["mount"][i] * sz + 0.5 * self.kmz[i] * sz * sz + 0.5 * self.kmy[i] * sy * sy
-        S, Dp, S0, D0 = k["seat"], k["driver"][0], p0["seat"], p0["driver"][0]
-        comp = [(val(S[a]) - val(S0[a])) - (val(Dp[a]) - val(D0[a])) for a in range(3)]
+        S, Sh, Dp, S0, Sh0, D0 = k["seat"], k["seat_h"], k["driver"][0], p0["seat"], p0["seat_h"], p0["driver"][0]
+        comp = [(val(Sh[a]) - val(Sh0[a])) - (val(Dp[a]) - val(D0[a])) for a in range(2)]
+        comp.append((val(S[2]) - val(S0[2])) - (val(Dp[2]) - val(D0[2])))
         E += F0["seat"] * comp[2] + 0.5 * self.kd * comp[2] ** 2 + 0.5 * self.kdy * comp[1] ** 2
         if self.fore_aft:
             E += 0.5 * self.kdx * comp[0] ** 2

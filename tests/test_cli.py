@@ -170,8 +170,9 @@ def test_sweep_vary_writes_its_table_and_store_and_resumes(capsys, tmp_path):
 
 
 def test_sweep_linspace_and_product(capsys, tmp_path):
+    # 3 s: at 1 m/s a 2-s run would not leave the 2-m lead-in (refused, test_plausibility.py)
     code, out, err = run(capsys, "sweep", *SHORT, "--vary", "speed=1:2:3", "--valve9", "closed",
-                         "--out", tmp_path, "--no-figures", "--jobs", "1")
+                         "--out", tmp_path, "--no-figures", "--jobs", "1", "--duration", "3")
     assert code == 0, err
     assert sorted(pd.read_csv(tmp_path / "sweep.csv")["speed"]) == [1.0, 1.5, 2.0]
 

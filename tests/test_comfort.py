@@ -99,7 +99,7 @@ WORST_DIGITAL = {}
 
 
 @pytest.mark.parametrize("method", ["fft", "bilinear"])
-@pytest.mark.parametrize("fs", [100.0, 400.0])
+@pytest.mark.parametrize("fs", [200.0, 400.0])
 @pytest.mark.parametrize("name", list(c.WEIGHTINGS))
 def test_digital_filter_sines_within_2_percent(name, fs, method):
     freqs = 10.0 ** (np.arange(-10, 27) / 10.0)
@@ -154,9 +154,9 @@ def test_unknown_weighting_name():
     with pytest.raises(ParameterError, match="fs"):
         c.weight(np.ones(10), -1.0, "Wk")
     with pytest.raises(ParameterError, match="method"):
-        c.weight(np.ones(10), 100.0, "Wk", method="iir")
+        c.weight(np.ones(10), 200.0, "Wk", method="iir")
     with pytest.raises(ParameterError, match="finite"):
-        c.weighted_rms(np.array([0.0, np.nan, 1.0]), 100.0)
+        c.weighted_rms(np.array([0.0, np.nan, 1.0]), 200.0)
 
 
 # ---- closed forms on unweighted (name=None) signals --------------------------------------

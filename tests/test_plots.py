@@ -127,7 +127,7 @@ def test_figure12_from_table_and_from_responses(road):
     assert len(fig.axes[0].get_lines()) == 2
     assert "not in table" in fig.axes[1].texts[0].get_text()  # cabin column absent
     p = tr.default_params()
-    res = [tr.simulate(p, road, speed=v, duration=2.0, fs=200.0) for v in (1.0, 2.0)]
+    res = [tr.simulate(p, road, speed=v, duration=3.0, fs=200.0) for v in (1.0, 2.0)]
     fig = plots.figure12(res)
     assert all(len(a.get_lines()) == 1 for a in fig.axes)  # all four panels drawn
 

@@ -115,19 +115,19 @@ def test_dominant_frequency_of_noisy_sine():
 
 def test_compare_measured_and_simulated_on_one_grid():
     rng = np.random.default_rng(6)
-    tm = np.arange(0, 120, 1 / 100.0)
+    tm = np.arange(0, 120, 1 / 200.0)
     ts = np.arange(0, 120, 1 / 250.0)
     xm = np.sin(2 * np.pi * 2.5 * tm) + 0.2 * rng.standard_normal(tm.size)
     xs = 1.1 * (np.sin(2 * np.pi * 2.5 * ts) + 0.2 * rng.standard_normal(ts.size))
     r = sp.compare(tm, xm, ts, xs, weighting="Wk", unit="m/s^2")
-    assert r.frequency[-1] <= 50.0 and r.frequency[1] == pytest.approx(0.1)
+    assert r.frequency[-1] <= 100.0 and r.frequency[1] == pytest.approx(0.1)
     assert r.summary["measured_peak_frequency"] == pytest.approx(2.5, abs=0.02)
     assert r.summary["simulated_peak_frequency"] == pytest.approx(2.5, abs=0.02)
     assert r.summary["rms_difference"] == pytest.approx(
         r.summary["simulated_rms"] - r.summary["measured_rms"])
     assert r.summary["rms_relative_difference"] == pytest.approx(0.1, abs=0.01)
     assert r.summary["measured_weighted_rms"] == pytest.approx(
-        comfort.weighted_rms(xm, 100.0, "Wk"))
+        comfort.weighted_rms(xm, 200.0, "Wk"))
     k = int(np.argmin(np.abs(r.frequency - 2.5)))  # sine bin: power ratio 1.1^2
     assert r.simulated_psd[k] / r.measured_psd[k] == pytest.approx(1.21, rel=0.05)
     assert len(r.to_frame()) == r.frequency.size and "measured_rms" in r.to_series()

@@ -26,6 +26,7 @@ __all__ = [
     "OutputError",
     "UsageError",
     "DependencyError",
+    "PlausibilityWarning",
 ]
 
 
@@ -114,3 +115,10 @@ class UsageError(TractorRideError, ValueError):
 class DependencyError(TractorRideError, ImportError):
     """An optional dependency that a feature needs is not installed (the message says what to
     install)."""
+
+
+class PlausibilityWarning(UserWarning):
+    """An input or a result that is valid but outside what a tractor ride makes plausible: a
+    parameter outside its plausible band, a spatial run on a one-strip road, tyre loads of
+    several times the static load (:mod:`tractor_ride.plausibility` lists the rules). Issued
+    through :mod:`warnings`; the command line prints it as ``tractor-ride: warning: ...``."""

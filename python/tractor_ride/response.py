@@ -24,8 +24,10 @@ def spatial_metrics(channels: Mapping[str, np.ndarray], fs: float, *,
     Parameters
     ----------
     channels : mapping of str to array_like
-        SI channels of a spatial run sampled at ``fs`` (``seat_acc_x/y/z``,
-        ``cabin_floor_acc_x/y/z`` and those of :data:`SPATIAL_RMS_CHANNELS`).
+        SI channels of a spatial run sampled at ``fs``: ``seat_pad_acc_x/y/z`` and
+        ``cabin_floor_sensor_acc_x/y/z`` (what accelerometers fixed to the seat pad and the
+        cabin floor read; without them the inertial ``seat_acc_x/y/z`` and
+        ``cabin_floor_acc_x/y/z``) and those of :data:`SPATIAL_RMS_CHANNELS`.
     fs : float
         Sampling rate [Hz].
     daily_duration : float
@@ -38,9 +40,18 @@ def spatial_metrics(channels: Mapping[str, np.ndarray], fs: float, *,
         float metrics of :func:`tractor_ride.comfort.seat_exposure`.
     """
     from .comfort import rms, seat_exposure
+    from .plausibility import is_motionless
 
     out = {f"{c}_rms": rms(channels[c], about_mean=True) for c in SPATIAL_RMS_CHANNELS if c in channels}
-    exposure = seat_exposure(channels, fs, daily_duration=daily_duration)
+    # a channel without motion (round-off beside the largest acceleration of the run) counts 0
+    ref = max([*out.values(), rms(channels["seat_acc_z"], about_mean=True)])
+    out = {k: (0.0 if is_motionless(v, ref) else v) for k, v in out.items()}
+    # the exposure of what a seat-pad accelerometer reads (it turns with the cabin and senses
+    # g sin(roll) laterally; ISO 2631-1 measures there), and SEAT against the floor sensor's
+    pad = all(f"seat_pad_acc_{ax}" in channels for ax in "xyz")
+    exposure = seat_exposure(channels, fs, daily_duration=daily_duration,
+                             seat="seat_pad" if pad else "seat",
+                             floor="cabin_floor_sensor" if pad else "cabin_floor")
     out.update({k: float(v) for k, v in exposure.metrics.items()})
     return out
 

@@ -26,7 +26,7 @@ DIMENSIONS: dict[str, dict[str, float]] = {
     "dimensionless": {"": 1.0, "1": 1.0, "-": 1.0, "%": 0.01},
     "length": {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "km": 1e3, "um": 1e-6},
     "area": {"m2": 1.0, "mm2": 1e-6, "cm2": 1e-4},
-    "volume": {"m3": 1.0, "l": 1e-3, "L": 1e-3, "ml": 1e-6, "mL": 1e-6, "cm3": 1e-6,
+    "volume": {"m3": 1.0, "L": 1e-3, "l": 1e-3, "mL": 1e-6, "ml": 1e-6, "cm3": 1e-6,
                "dm3": 1e-3},
     "pressure": {"Pa": 1.0, "kPa": 1e3, "MPa": 1e6, "GPa": 1e9, "bar": 1e5},
     "mass": {"kg": 1.0, "g": 1e-3, "t": 1e3},

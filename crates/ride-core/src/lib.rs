@@ -14,7 +14,7 @@
 //!   sit), `mass.rs` (the mass matrix by its structure), `preloads.rs` (static equilibrium),
 //!   `forces.rs`, `switching.rs` (switching functions and regimes), `assembly.rs` (equations of
 //!   motion, right-hand side, implicit stages), `energy.rs`, `outputs.rs` (channels);
-//! - [`road`]: the wheel inputs; [`solver`]: the integrators and their contract
+//! - [`road`]: the wheel inputs; [`profile_spline`]: the road between a profile's points; [`solver`]: the integrators and their contract
 //!   (`solver/mod.rs`), switch location (`solver/events.rs`); [`simulate`]: runs and batches.
 //!
 //! docs/model.md derives the equations. [`strut`], [`kinematics`] and [`outputs`] at the crate
@@ -27,6 +27,7 @@ pub mod elements;
 pub mod fourbar;
 pub mod linalg;
 pub mod model;
+pub mod profile_spline;
 pub mod road;
 pub mod simulate;
 pub mod solver;

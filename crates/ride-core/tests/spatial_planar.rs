@@ -41,7 +41,7 @@ fn pair(sw: Switches, valve9: f64, reading: Readings) -> (Model, SpatialModel) {
     let mut p = params();
     p.insert("strut.valve9_area".into(), valve9);
     let planar = Model::new(Config::with_readings(&p, sw, 2.0, reading).unwrap()).unwrap();
-    let cfg = SpatialConfig::with_readings(&p, sw, SpatialSwitches { seat_fore_aft: false, cross_connected: false }, 2.0, reading).unwrap();
+    let cfg = SpatialConfig::with_readings(&p, sw, SpatialSwitches { seat_fore_aft: false, cross_connected: false, wheel_plane_contact: false }, 2.0, reading).unwrap();
     (planar, SpatialModel::new(cfg).unwrap())
 }
 

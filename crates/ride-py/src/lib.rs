@@ -38,7 +38,7 @@ fn switches(d: &HashMap<String, bool>, spatial: bool) -> PyResult<(Switches, Spa
             k.as_str(),
             "cabin_suspension" | "front_suspension" | "implement" | "damping" | "friction" | "orifice_losses" | "tyre_relaxation" | "lugre"
         );
-        let spatial_only = matches!(k.as_str(), "seat_fore_aft" | "cross_connected");
+        let spatial_only = matches!(k.as_str(), "seat_fore_aft" | "cross_connected" | "wheel_plane_contact");
         if !(planar || (spatial && spatial_only)) {
             return Err(PyValueError::new_err(format!("unknown switch {k}")));
         }
@@ -57,6 +57,7 @@ fn switches(d: &HashMap<String, bool>, spatial: bool) -> PyResult<(Switches, Spa
     let ssw = SpatialSwitches {
         seat_fore_aft: d.get("seat_fore_aft").copied().unwrap_or(dflt.seat_fore_aft),
         cross_connected: d.get("cross_connected").copied().unwrap_or(dflt.cross_connected),
+        wheel_plane_contact: d.get("wheel_plane_contact").copied().unwrap_or(dflt.wheel_plane_contact),
     };
     Ok((sw, ssw))
 }
@@ -576,6 +577,23 @@ fn simulate_many<'py>(
     }
 }
 
+/// The clamped cubic spline through a profile's points (x [m] strictly increasing, z [m]) at the
+/// distances s [m] (clamped to the ends), or with `integral` its antiderivative from x[0]
+/// [m^2] (`ride_core::profile_spline`; GIL released).
+#[pyfunction]
+#[pyo3(signature = (x, z, s, integral=false))]
+fn profile_spline<'py>(py: Python<'py>, x: PyReadonlyArray1<f64>, z: PyReadonlyArray1<f64>, s: PyReadonlyArray1<f64>, integral: bool) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let (x, z, s) = (x.as_slice()?, z.as_slice()?, s.as_slice()?);
+    let out = py.detach(|| {
+        let sp = ride_core::profile_spline::ClampedSpline::new(x, z)?;
+        Some(if integral { s.iter().map(|v| sp.integral(*v)).collect::<Vec<_>>() } else { s.iter().map(|v| sp.eval(*v)).collect() })
+    });
+    match out {
+        Some(v) => Ok(v.into_pyarray(py)),
+        None => Err(PyValueError::new_err("profile_spline: x and z must be of one length, at least 2 points, x strictly increasing")),
+    }
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", ride_core::VERSION)?;
@@ -589,5 +607,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("SPATIAL_STATE_NAMES", spatial::STATE_NAMES.to_vec())?;
     m.add_class::<CoreModel>()?;
     m.add_function(wrap_pyfunction!(simulate_many, m)?)?;
+    m.add_function(wrap_pyfunction!(profile_spline, m)?)?;
     Ok(())
 }

@@ -20,12 +20,13 @@ from .exposure import (AXIS_FACTORS, COMFORT_BANDS, EAV_A8, EAV_VDV, ELV_A8, ELV
 from .metrics import (METRIC_UNITS, BasicMethodCheck, basic_method_check, crest_factor, evdv,
                       mtvv, ride_summary, rms, running_rms, seat, vdv, weighted_rms)
 from .three_axis import AXIS_WEIGHTINGS, SeatExposure, seat_exposure
-from .weighting import (WEIGHTINGS, default_pad, impulse_decay_time, weight,
-                        weighting_response)
+from .weighting import (FREQUENCY_RANGES, WEIGHTINGS, check_rate, default_pad,
+                        impulse_decay_time, lowest_rate, weight, weighting_response)
 from .weighting import _sections  # noqa: F401 (the analogue sections, for the tests)
 
 __all__ = [
-    "WEIGHTINGS", "weighting_response", "impulse_decay_time", "default_pad", "weight", "rms",
+    "WEIGHTINGS", "FREQUENCY_RANGES", "lowest_rate", "check_rate", "weighting_response",
+    "impulse_decay_time", "default_pad", "weight", "rms",
     "weighted_rms", "running_rms", "mtvv", "vdv", "crest_factor", "evdv", "BasicMethodCheck",
     "basic_method_check", "AXIS_FACTORS", "vector_sum", "daily_exposure_a8", "vdv_exposure",
     "exposure_limits", "EAV_A8", "ELV_A8", "EAV_VDV", "ELV_VDV", "COMFORT_BANDS",

@@ -19,6 +19,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import ParameterError
+from ..plausibility import is_motionless
 from ._signal import _as_signal, _check_positive
 from .exposure import AXIS_FACTORS, comfort_band, exposure_limits
 from .metrics import _rms, vdv
@@ -40,7 +41,9 @@ class SeatExposure:
     metrics : dict of str to float
         Per axis ``ax`` in x, y, z: ``seat_<ax>_aw`` weighted RMS [m/s^2],
         ``seat_<ax>_vdv`` [m/s^1.75], ``seat_<ax>_seat`` SEAT seat/floor [-] (when the floor
-        channel is given); ``seat_av`` the comfort vibration total value (k = 1) [m/s^2],
+        channel is given; NaN, undefined, for an axis without motion); an axis whose
+        weighted RMS is round-off beside the largest axis (:func:`tractor_ride.plausibility.is_motionless`:
+        a spatial run on a one-strip road) has ``aw`` and ``vdv`` 0; ``seat_av`` the comfort vibration total value (k = 1) [m/s^2],
         ``seat_av_health`` the vector sum with the health factors [m/s^2], ``a8_<ax>``
         ``k a_w sqrt(T/8 h)`` [m/s^2], ``a8`` the dominant axis' A(8) [m/s^2], ``vdv_day_<ax>``
         ``k VDV (T/T_run)^(1/4)`` [m/s^1.75], ``vdv_day`` the dominant axis' daily VDV
@@ -104,7 +107,7 @@ def seat_exposure(channels: Mapping[str, np.ndarray], fs: float, *,
                              f"exposure needs {', '.join(names.values())} (a spatial run)")
     health = AXIS_FACTORS["health", "seat"]
     m: dict[str, float] = {"daily_duration": t_day}
-    aw, vd = {}, {}
+    aw, vd, fw = {}, {}, {}
     n_samples = None
     for ax in _AXES:
         a = _as_signal(channels[names[ax]], names[ax])
@@ -112,12 +115,21 @@ def seat_exposure(channels: Mapping[str, np.ndarray], fs: float, *,
         w = weight(a, fs, AXIS_WEIGHTINGS[ax])
         aw[ax] = _rms(w)
         vd[ax] = vdv(w, fs, None)
-        m[f"seat_{ax}_aw"] = aw[ax]
-        m[f"seat_{ax}_vdv"] = vd[ax]
         fname = f"{floor}_acc_{ax}"
         if fname in channels:
-            fw = _rms(weight(_as_signal(channels[fname], fname), fs, AXIS_WEIGHTINGS[ax]))
-            m[f"seat_{ax}_seat"] = aw[ax] / fw if fw > 0 else math.nan
+            fw[ax] = _rms(weight(_as_signal(channels[fname], fname), fs, AXIS_WEIGHTINGS[ax]))
+    # an axis without motion (round-off: a spatial run on one strip) counts 0, and its SEAT, a
+    # ratio of two round-off values, is undefined (rule "no motion", tractor_ride.plausibility)
+    seat_ref = max(aw.values())
+    floor_ref = max(fw.values(), default=0.0)
+    for ax in _AXES:
+        if is_motionless(aw[ax], seat_ref):
+            aw[ax], vd[ax] = 0.0, 0.0
+        m[f"seat_{ax}_aw"] = aw[ax]
+        m[f"seat_{ax}_vdv"] = vd[ax]
+        if ax in fw:
+            still = is_motionless(fw[ax], floor_ref) or aw[ax] == 0.0
+            m[f"seat_{ax}_seat"] = math.nan if still else aw[ax] / fw[ax]
     t_run = n_samples / fs
     m["seat_av"] = float(math.sqrt(sum(aw[ax] ** 2 for ax in _AXES)))
     m["seat_av_health"] = float(math.sqrt(sum((health[ax] * aw[ax]) ** 2 for ax in _AXES)))

@@ -51,7 +51,8 @@ import numpy as np
 from ..errors import ParameterError
 from ._signal import _INF, _Q1, _as_signal, _check_positive
 
-__all__ = ["WEIGHTINGS", "weighting_response", "impulse_decay_time", "default_pad", "weight"]
+__all__ = ["WEIGHTINGS", "FREQUENCY_RANGES", "lowest_rate", "check_rate", "weighting_response",
+           "impulse_decay_time", "default_pad", "weight"]
 
 #: Weighting parameters (f1, f2, f3, f4, Q4, f5, Q5, f6, Q6, K); frequencies [Hz].
 #: Source: ISO 8041-1 weighting-parameter table (= ISO 2631-1:1997 Table A.2; Wb: BS 6841:1987,
@@ -66,6 +67,69 @@ WEIGHTINGS: dict[str, tuple[float, ...]] = {
     "Wj": (0.4, 100.0, _INF, _INF, 1.0, 3.75, 0.91, 5.32, 0.91, 1.0),
     "Wb": (0.4, 100.0, 16.0, 16.0, 0.55, 2.5, 0.90, 4.0, 0.95, 1.024),
 }
+
+
+#: The frequency range of each weighting [Hz]: the exact one-third-octave band centres of its
+#: lowest and highest band, 10^(k/10) Hz (ISO 2631-1:1997 clause 6.4 and Table 1, 0.5-80 Hz
+#: nominal for health and comfort; 0.1-0.5 Hz for motion sickness, Wf; ISO 2631-4 for Wb).
+FREQUENCY_RANGES: dict[str, tuple[float, float]] = {
+    **{w: (10 ** -0.3, 10 ** 1.9) for w in ("Wk", "Wd", "Wc", "We", "Wj", "Wb")},
+    "Wf": (10 ** -1.0, 10 ** -0.3),
+}
+
+
+def lowest_rate(name: str = "Wk") -> float:
+    """The lowest sample rate [Hz] of a record a weighting can be applied to: twice the upper
+    edge (centre x 10^(1/20)) of its highest one-third-octave band (rule "output rate" of
+    :data:`tractor_ride.plausibility.RULES`): 178.3 Hz for Wk, Wd, Wc, We, Wj, Wb and 1.12 Hz
+    for Wf.
+
+    Parameters
+    ----------
+    name : str
+        Weighting name (see :data:`WEIGHTINGS`).
+
+    Returns
+    -------
+    float
+        The rate [Hz].
+    """
+    from ..plausibility import lowest_rate as _twice
+
+    _check_name(name)
+    return _twice(FREQUENCY_RANGES[name][1] * 10 ** (1 / 20))
+
+
+def check_rate(fs: float, name: str = "Wk", what: str = "fs") -> float:
+    """Refuse a sample rate too low for a weighting's frequency range (:func:`lowest_rate`).
+
+    Parameters
+    ----------
+    fs : float
+        Sample rate [Hz].
+    name : str
+        Weighting name.
+    what : str
+        The input's name for the message.
+
+    Returns
+    -------
+    float
+        ``fs``.
+
+    Raises
+    ------
+    ParameterError
+        Naming the rate, the weighting and the lowest rate that works.
+    """
+    low = lowest_rate(name)
+    if fs < low:
+        lo, hi = FREQUENCY_RANGES[name]
+        raise ParameterError(
+            f"{what} = {fs:g} Hz is too low for the {name} weighting (ISO 2631-1 bands "
+            f"{lo:.2g}-{hi:.3g} Hz): a record must hold that band below its Nyquist frequency "
+            f"fs/2; use fs >= {math.ceil(low):g} Hz")
+    return fs
 
 
 def _check_name(name: str) -> tuple[float, ...]:
@@ -180,6 +244,12 @@ def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversamp
         response so that the convolution does not wrap; default the longer of 60 s and
         :func:`impulse_decay_time` (60 s for Wk and Wd, 101 s for Wf).
 
+    Raises
+    ------
+    ParameterError
+        For ``fs`` below :func:`lowest_rate` of the weighting (178.3 Hz for Wk): the record
+        cannot hold the weighting's band.
+
     Returns
     -------
     numpy.ndarray
@@ -190,8 +260,7 @@ def weight(signal, fs: float, name: str = "Wk", *, method: str = "fft", oversamp
     """
     from scipy import signal as _sig
     x = _as_signal(signal)
-    fs = _check_positive(fs, "fs", "Hz")
-    _check_name(name)
+    fs = check_rate(_check_positive(fs, "fs", "Hz"), name)
     x = x - x.mean()
     if method == "fft":
         pad = default_pad(name) if pad is None else _check_positive(pad, "pad", "s")

@@ -92,11 +92,14 @@ METRIC_CHANNELS: tuple[str, ...] = (
     "implement_acc_z", "front_tyre_dynamic_load", "rear_tyre_dynamic_load", "strut_deflection",
 )
 
-#: The same for the spatial model: the planar metrics' channels, the seat's and the cabin floor's
-#: three axes (``tr.comfort.seat_exposure``) and the roll and lateral accelerations.
+#: The same for the spatial model: the planar metrics' channels, the seat's three axes (inertial),
+#: the seat pad's and the cabin floor sensor's three axes (``tr.comfort.seat_exposure``: what
+#: accelerometers turning with the cabin read, docs/model.md section 15) and the roll and lateral
+#: accelerations.
 SPATIAL_METRIC_CHANNELS: tuple[str, ...] = METRIC_CHANNELS + (
-    "seat_acc_x", "seat_acc_y", "cabin_floor_acc_x", "cabin_floor_acc_y", "chassis_acc_y",
-    "chassis_acc_roll", "cabin_acc_roll", "axle_acc_roll",
+    "seat_acc_x", "seat_acc_y", "seat_pad_acc_x", "seat_pad_acc_y", "seat_pad_acc_z",
+    "cabin_floor_sensor_acc_x", "cabin_floor_sensor_acc_y", "cabin_floor_sensor_acc_z",
+    "chassis_acc_y", "chassis_acc_roll", "cabin_acc_roll", "axle_acc_roll",
 )
 
 

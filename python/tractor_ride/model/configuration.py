@@ -30,7 +30,8 @@ SPATIAL_STATE_NAMES: tuple[str, ...] = tuple(_core.SPATIAL_STATE_NAMES)
 #: The assemblies: the planar half model and the spatial model.
 MODELS: tuple[str, ...] = ("planar", "spatial")
 #: Switches of the spatial model only, with their defaults.
-SPATIAL_SWITCHES: Mapping[str, bool] = {"seat_fore_aft": True, "cross_connected": False}
+SPATIAL_SWITCHES: Mapping[str, bool] = {"seat_fore_aft": True, "cross_connected": False,
+                                        "wheel_plane_contact": False}
 
 CASES: Mapping[str, dict[str, bool]] = {
     "I": {"cabin_suspension": False, "front_suspension": False, "implement": False},
@@ -71,8 +72,12 @@ def switches_for(case: str | None = "IV", *, model: str = "planar", **overrides:
         ``damping``, ``friction``, ``orifice_losses``, ``tyre_relaxation`` (default True).
         Spatial model only: ``seat_fore_aft`` (the driver's fore-aft compliance on the seat,
         default True; False guides the driver fore-aft by the seat base as the planar model
-        does) and ``cross_connected`` (each cylinder's piston chamber joined by valve 9 to the
-        other's rod chamber, a roll-stiffening link; default False).
+        does), ``cross_connected`` (each cylinder's piston chamber joined by valve 9 to the
+        other's rod chamber, a roll-stiffening link; default False) and ``wheel_plane_contact``
+        (each tyre touches the ground at the lowest point of its wheel's plane, r sin(theta)
+        aside of the hub when its carrier rolls by theta, and carries its vertical load there;
+        default False: r below the hub in world axes, the load on the hub's vertical;
+        docs/model.md section 13).
     """
     kind = _model_kind(model)
     key = "IV" if case is None else str(case).upper()

@@ -19,6 +19,7 @@ from ..road import Profile, WheelInputs, wheel_inputs
 from ..road.wheels import LEAD_IN, LEAD_OUT, MAX_INPUT_STEP
 from .assembly import Assembled, _initial_state, build
 from .channels import UNITS, _channels_for, _columns, _selection
+from .checks import check_inputs, check_loads
 from .configuration import _model_kind, _params, switches_for, valve9_area
 from .options import SolverOptions, _check_solver
 
@@ -220,6 +221,7 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     road = _check_road(road)
     p = _params(params)
     _check_size(road, speed, p, duration, fs, _columns(sel, states, kind), model=kind)
+    check_inputs(road, speed, duration, _wheelbase(p), fs, kind, stacklevel=4)
     built = build(p, model=kind, case=case, valve9=valve9, speed=speed, **switches)
     inputs = _road_inputs(road, built.speed, built.params, duration, kind)
     dur = float(duration) if duration is not None else inputs.duration
@@ -232,7 +234,9 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
                                   solver.method, y0, sel, bool(states), **extra)
     except RuntimeError as exc:
         raise _solver_error(exc) from None
-    return _to_response(raw, built, road, inputs, fs, case, solver, _time.perf_counter() - t0, valve9)
+    res = _to_response(raw, built, road, inputs, fs, case, solver, _time.perf_counter() - t0, valve9)
+    check_loads(res.channels, res.meta["equilibrium"], stacklevel=4)
+    return res
 
 
 def _core_options(solver: SolverOptions, fs: float, duration: float) -> dict[str, float]:
@@ -296,6 +300,8 @@ def simulate_many(params_list: Sequence, road, speed: float = 2.0, *, case="IV",
     for members in groups.values():
         _check_size(road, speed, models[members[0]].params, duration, fs, _columns(sel, states, kind),
                     runs=len(members), model=kind)
+        check_inputs(road, speed, duration, _wheelbase(models[members[0]].params), fs, kind,
+                     stacklevel=4)
     for members in groups.values():
         first = models[members[0]]
         inputs = _road_inputs(road, first.speed, first.params, duration, kind)
@@ -315,4 +321,5 @@ def simulate_many(params_list: Sequence, road, speed: float = 2.0, *, case="IV",
                 out[i] = err
             else:
                 out[i] = _to_response(raw, models[j], road, inputs, fs, case, solver, wall, valve9)
+                check_loads(out[i].channels, out[i].meta["equilibrium"], stacklevel=4)
     return out

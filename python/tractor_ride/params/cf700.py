@@ -4,10 +4,12 @@ source (the paper's Table 1, derived, a standard or assumed, with the reason) an
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from types import MappingProxyType
 from typing import Mapping
 
+from .bands import BANDS
 from .spec import INF, Spec, _c, _s
 
 __all__ = ["SCHEMA", "SPATIAL_PARAMETERS"]
@@ -141,6 +143,8 @@ _SPECS = [
        "lateral stiffness between the seat base and the driver (spatial model: seat suspension, cushion and the seated body); driver on it at 2 Hz, near the lateral apparent-mass resonance of seated people (docs/model.md section 15)"),
     _s("seat.lateral_damping", "c_d,y", 565.0, "damping", "assumed",
        "lateral damping between the seat base and the driver (spatial model); 30 % of critical", 0.0, INF, False),
+    _s("seat.horizontal_spring_height", "h_d,y", 0.5, "length", "assumed",
+       "height above the seat base of the cabin end of the seat's lateral and fore-aft spring-dampers (spatial model); not in the paper; 0.5 m, at the driver: the seat's frame is stiff in roll and carries the cushion, backrest and seated body, where the horizontal compliance of a seat without a lateral isolator lies, so that a cabin roll moves that end with the seat pad; 0 puts it at the floor, as for a lateral isolator at the seat's base (docs/model.md section 15)", 0.0, 3.0, False),
     _s("seat.longitudinal_stiffness", "k_d,x", 18500.0, "stiffness", "assumed",
        "fore-aft stiffness between the seat base and the driver (spatial model, switch seat_fore_aft); driver on it at 2.5 Hz (docs/model.md section 15)"),
     _s("seat.longitudinal_damping", "c_d,x", 707.0, "damping", "assumed",
@@ -197,7 +201,20 @@ _SPECS = [
        "open; eq. 14, valve 9 closed, agrees with the corrected law)"),
 ]
 
-SCHEMA: Mapping[str, Spec] = MappingProxyType({s.name: s for s in _SPECS})
+
+
+def _with_band(spec: Spec) -> Spec:
+    """The spec with its plausible band and its physical range (the schema's range narrowed
+    to the band's limits) of :data:`tractor_ride.params.bands.BANDS`."""
+    if spec.choices:
+        return spec
+    b = BANDS[spec.name]
+    low = spec.low if b.limit_low is None else max(spec.low, b.limit_low)
+    return dataclasses.replace(spec, low=low, high=min(spec.high, b.limit),
+                               plausible=(b.low, b.high), band_reason=b.reason)
+
+
+SCHEMA: Mapping[str, Spec] = MappingProxyType({s.name: _with_band(s) for s in _SPECS})
 
 #: The parameters only the spatial model reads (docs/model.md section 15).
 SPATIAL_PARAMETERS: frozenset = frozenset(s.name for s in _SPECS if "(spatial model" in s.note)

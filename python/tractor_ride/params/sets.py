@@ -4,12 +4,14 @@ sets read as overrides, and the commented TOML of a set."""
 from __future__ import annotations
 
 import math
+import numbers
 import tomllib
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any, Iterator, Mapping
 
 from ..errors import ParameterError
+from ..plausibility import unit_hint, warn
 from ..units import to_si
 from .cf700 import SCHEMA
 from .spec import Spec
@@ -47,8 +49,28 @@ def _check(spec: Spec, raw: Any) -> float | str:
     if below or value > spec.high:
         raise ParameterError(
             f"{spec.name} = {raw!r} ({value:g} {spec.unit}): out of range; allowed {spec.allowed()}"
+            f"{_hint(spec, raw, value)}"
         )
     return value
+
+
+def _hint(spec: Spec, raw: Any, value: float) -> str:
+    """The unit a bare number probably meant (``"; did you mean 1348 mm? ..."``), or ``""``."""
+    if spec.plausible is None or not isinstance(raw, numbers.Real):
+        return ""
+    return unit_hint(value, spec.dimension, spec.plausible)
+
+
+def _warn_implausible(spec: Spec, raw: Any, value: float) -> None:
+    """A PlausibilityWarning for a value outside the spec's plausible band
+    (:mod:`tractor_ride.params.bands`; rule "parameter plausible band" of
+    :data:`tractor_ride.plausibility.RULES`)."""
+    lo, hi = spec.plausible
+    if lo <= value <= hi:
+        return
+    why = spec.band_reason or "tractors of 1-20 t with mounted implements"
+    warn(f"{spec.name} = {raw!r} ({value:g} {spec.unit}) is outside the plausible band "
+         f"{spec.plausible_text()} ({why}){_hint(spec, raw, value)}", stacklevel=4)
 
 
 class Params(Mapping[str, Any]):
@@ -63,11 +85,16 @@ class Params(Mapping[str, Any]):
 
     def __init__(self, values: Mapping[str, Any] | None = None):
         merged = {name: spec.default for name, spec in SCHEMA.items()}
-        for key, raw in (values or {}).items():
+        given = dict(values or {})
+        for key, raw in given.items():
             if key not in SCHEMA:
                 raise ParameterError(_unknown_key_message(key))
             merged[key] = _check(SCHEMA[key], raw)
         _check_consistency(merged)
+        for key, raw in given.items():
+            spec = SCHEMA[key]
+            if spec.plausible is not None and merged[key] != spec.default:
+                _warn_implausible(spec, raw, merged[key])
         object.__setattr__(self, "_values", MappingProxyType(merged))
         object.__setattr__(self, "_hash", hash(tuple(sorted(merged.items()))))
 

@@ -39,6 +39,12 @@ class Spec:
         For a choice-valued parameter (a reading of a garbled part of the paper, docs/model.md
         section 11): the allowed values; ``default`` is then one of them and ``dimension`` is
         ``"choice"``.
+    plausible : tuple of float or None
+        The plausible band (low, high) [SI] of :mod:`tractor_ride.params.bands`: a value
+        outside it warns (``low``/``high`` are the physical range, beyond which a value is
+        refused).
+    band_reason : str
+        What the plausible band covers.
     """
 
     name: str
@@ -51,6 +57,8 @@ class Spec:
     high: float = INF
     low_open: bool = True
     choices: tuple = ()
+    plausible: tuple | None = None
+    band_reason: str = ""
 
     @property
     def unit(self) -> str:
@@ -70,6 +78,12 @@ class Spec:
         lo = "(" if self.low_open else "["
         hi = f"{self.high:g}" if math.isfinite(self.high) else "inf"
         return f"{lo}{self.low:g}, {hi}] {self.unit}"
+
+    def plausible_text(self) -> str:
+        """The plausible band as text (``"0.3-4 m"``), or ``""`` without one."""
+        if not self.plausible:
+            return ""
+        return f"{self.plausible[0]:g}-{self.plausible[1]:g} {self.unit}"
 
 
 def _s(name, symbol, default, dimension, source, note, low=0.0, high=INF, low_open=True):

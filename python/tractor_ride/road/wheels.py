@@ -130,15 +130,21 @@ def _road_function(x, z, contact_length, interpolation="spline"):
     antiderivative.
     """
     if interpolation == "spline":
-        from scipy.interpolate import CubicSpline
+        # the clamped spline of the core (ride_core::profile_spline; the same spline as
+        # scipy's CubicSpline(x, z, bc_type="clamped") to rounding, tests/test_road.py), which
+        # spares a run the import of scipy.interpolate (about 1 s in a fresh process)
+        from .. import _core
 
-        spline = CubicSpline(x, z, bc_type="clamped")
+        xa, za = np.ascontiguousarray(x, dtype=float), np.ascontiguousarray(z, dtype=float)
+
+        def spline(s, integral=False):
+            return _core.profile_spline(xa, za, np.ascontiguousarray(s, dtype=float), integral)
+
         if contact_length is None:
-            return lambda s: spline(np.clip(s, x[0], x[-1]))
-        prim = spline.antiderivative()
+            return spline
 
         def inside(s):
-            return prim(np.clip(s, x[0], x[-1]))
+            return spline(s, True)
     else:
         if contact_length is None:
             return lambda s: np.interp(s, x, z)

@@ -141,6 +141,7 @@ def cases(params, road, speed, *, valve9="closed", cases: Sequence[str] = ("I", 
     import pandas as pd
 
     from .. import limits
+    from ..comfort.weighting import check_rate
     from ..errors import ModelError, StudyError, TractorRideError
     from ..model import _check_road, _check_size, _check_solver, _columns, simulate, valve9_area
 
@@ -157,7 +158,7 @@ def cases(params, road, speed, *, valve9="closed", cases: Sequence[str] = ("I", 
             raise ModelError(f"cases: case {key} is given twice")
         names.append(key)
     speed = limits.speed(speed)
-    fs = limits.rate(fs, "fs")
+    fs = check_rate(limits.rate(fs, "fs"), "Wk", "fs")  # the table holds weighted metrics
     duration = limits.duration(duration)
     valve9_area(valve9)
     solver = _check_solver(solver)

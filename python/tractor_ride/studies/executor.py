@@ -68,6 +68,13 @@ class Settings:
     switches: dict = field(default_factory=dict)
     model: str = "planar"
 
+    def __post_init__(self):
+        # a study computes weighted metrics of every run: refuse a rate too low for them
+        # before any run (rule "output rate", tractor_ride.plausibility)
+        from ..comfort.weighting import check_rate
+
+        check_rate(float(self.fs), "Wk", "fs")
+
     def solver_options(self):
         """The solver options of the runs: as given, or :func:`study_solver`."""
         return self.solver if self.solver is not None else study_solver()
@@ -92,7 +99,8 @@ def _metrics(resp) -> dict:
     out = {}
     for k, v in resp.comfort().items():
         v = float(v)
-        if not math.isfinite(v):
+        # SEAT per axis is undefined (NaN) on an axis without motion (comfort.seat_exposure)
+        if not math.isfinite(v) and not (math.isnan(v) and k.endswith("_seat")):
             raise SolverError(f"metric {k} is not finite ({v})", quantity=k)
         out[k] = v
     return out

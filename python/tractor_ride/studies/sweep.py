@@ -44,6 +44,7 @@ def _check_study(base, road, pts, settings: Settings, cluster, jobs, chunk) -> N
     """Everything of a study that can be checked before its first run: the settings, every
     point (names, values, units, ranges) and the memory of a batch of runs."""
     from ..model import METRIC_CHANNELS, SPATIAL_METRIC_CHANNELS, _check_size
+    from ..model.checks import check_inputs
 
     _check_settings(road, settings, cluster, jobs)
     if chunk is not None:
@@ -55,6 +56,10 @@ def _check_study(base, road, pts, settings: Settings, cluster, jobs, chunk) -> N
                     limits.rate(settings.fs, "fs"),
                     1 + len(SPATIAL_METRIC_CHANNELS if settings.model == "spatial" else METRIC_CHANNELS),
                     runs=chunk or 16, model=settings.model)
+        # the plausibility of the road and of the slowest run's reach, before any run
+        check_inputs(road, slowest, limits.duration(settings.duration),
+                     base["chassis.front_axle_distance"] + base["chassis.rear_axle_distance"],
+                     float(settings.fs), settings.model, stacklevel=5)
 
 
 def run_points(params, road, pts: Sequence[Mapping[str, Any]], *, settings: Settings,

@@ -169,7 +169,7 @@ impl SpatialModel {
         let mut on_cabin = Wrench3::default();
         for i in 0..4 {
             let w = if i < 2 { &mut on_axle } else { &mut on_chassis };
-            w.add_z(k.hub[i].arm, f.tyre[i]);
+            w.add_z(k.vertical(i).arm, f.tyre[i]);
             w.add_xy(k.ground[i].arm, f.fx[i], f.fy[i]);
         }
         if sw.front_suspension {
@@ -189,7 +189,8 @@ impl SpatialModel {
         for kk in 0..3 {
             k.driver.j[kk].add_to(f.seat[kk], r);
         }
-        on_cabin.add(k.seat.arm, [-f.seat[0], -f.seat[1], -f.seat[2]]);
+        on_cabin.add(k.seat.arm, [0.0, 0.0, -f.seat[2]]);
+        on_cabin.add(k.seat_horizontal.arm, [-f.seat[0], -f.seat[1], 0.0]);
         if let Some(h) = &k.hitch {
             r[QPSI] -= f.lift * f.lift_slope;
             let mut on_lower = Wrench3::default();

@@ -28,11 +28,16 @@ pub struct SpatialSwitches {
     /// The two cylinders' circuits cross-connected: the piston chamber of each cylinder with
     /// the rod chamber of the other (a roll-stiffening link; docs/model.md section 13).
     pub cross_connected: bool,
+    /// The tyres touch the ground at the lowest point of the wheel in its own plane, r sin
+    /// theta aside of the hub when the carrier rolls by theta, where the vertical tyre force
+    /// then acts (else r below the hub in world axes, the force on the hub's vertical;
+    /// docs/model.md section 13).
+    pub wheel_plane_contact: bool,
 }
 
 impl Default for SpatialSwitches {
     fn default() -> Self {
-        SpatialSwitches { seat_fore_aft: true, cross_connected: false }
+        SpatialSwitches { seat_fore_aft: true, cross_connected: false, wheel_plane_contact: false }
     }
 }
 
@@ -96,6 +101,9 @@ pub struct SpatialConfig {
     pub p_mount_lo: [V3; 4],
     pub c_mount_hi: [V3; 4],
     pub c_seat: V3,
+    /// The cabin end of the seat's lateral and fore-aft spring-dampers, in the cabin frame:
+    /// `seat.horizontal_spring_height` above the seat base (docs/model.md section 15).
+    pub c_seat_horizontal: V3,
     /// Lateral position of the vehicle's centre plane in the chassis frame (minus the lateral
     /// offset of the chassis CG): the plane of the hitch, the cabin and the seat.
     pub y_centre: f64,
@@ -185,6 +193,7 @@ impl SpatialConfig {
             p_mount_lo: core::array::from_fn(|i| [lo[i][0], yc + my[i], lo[i][1]]),
             c_mount_hi: core::array::from_fn(|i| [hi[i][0], my[i], hi[i][1]]),
             c_seat: [c.p_seat_cabin[0], 0.0, c.p_seat_cabin[1]],
+            c_seat_horizontal: [c.p_seat_cabin[0], 0.0, c.p_seat_cabin[1] + p("seat.horizontal_spring_height")?],
             y_centre: yc,
             c,
         })

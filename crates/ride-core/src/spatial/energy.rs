@@ -35,7 +35,7 @@ impl SpatialModel {
             e -= m * g * o.r[2];
         });
         for i in 0..4 {
-            let (p, p0) = (&k.hub[i], &d.hub[i]);
+            let (p, p0) = (k.vertical(i), d.vertical(i));
             let vertical = if c.c.tyre_linear { tyre::vertical_energy_linear } else { tyre::vertical_energy };
             e += vertical(self.pre.tyre[i], c.k_t[i], -(p.r[2] - p0.r[2]));
             e += tyre::longitudinal_energy(c.kx[i], y[Y_EX + i]) + tyre::lateral_energy(c.ky[i], y[Y_EY + i]);
@@ -47,10 +47,10 @@ impl SpatialModel {
                 e += spring::energy(self.pre.mount[i], c.k_mz[i], s(2)) + spring::energy(0.0, c.k_my[i], s(1));
             }
         }
-        let s = |a: usize| (k.seat.r[a] - d.seat.r[a]) - (k.driver.r[a] - d.driver.r[a]);
-        e += spring::energy(self.pre.seat, c.c.k_d, s(2)) + spring::energy(0.0, c.k_dy, s(1));
+        let s = |p: &crate::spatial::kinematics::Loc3, p0: &crate::spatial::kinematics::Loc3, a: usize| (p.r[a] - p0.r[a]) - (k.driver.r[a] - d.driver.r[a]);
+        e += spring::energy(self.pre.seat, c.c.k_d, s(&k.seat, &d.seat, 2)) + spring::energy(0.0, c.k_dy, s(&k.seat_horizontal, &d.seat_horizontal, 1));
         if c.ssw.seat_fore_aft {
-            e += spring::energy(0.0, c.k_dx, s(0));
+            e += spring::energy(0.0, c.k_dx, s(&k.seat_horizontal, &d.seat_horizontal, 0));
         }
         if let (Some(h), Some(h0)) = (&k.hitch, &d.hitch) {
             e += lift::energy(self.pre.lift, c.c.k_l, h.lift_length - h0.lift_length);

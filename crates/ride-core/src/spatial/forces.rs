@@ -68,8 +68,7 @@ impl SpatialModel {
         let mut spring_t = [0.0; 4];
         let mut law_t = [0.0; 4];
         for i in 0..4 {
-            let (p, p0) = (&k.hub[i], &d.hub[i]);
-            let (sp, law) = self.tyre_laws(t, i, p, p0, road);
+            let (sp, law) = self.tyre_laws(t, i, k.vertical(i), d.vertical(i), road);
             (spring_t[i], law_t[i]) = (sp, law);
             (f.tyre[i], f.contact[i]) = self.tyre_state(i, sp, law, lock);
             let (ex, ey) = self.relax_state(y, i);
@@ -80,7 +79,7 @@ impl SpatialModel {
                 (f.mount_z[i], f.mount_y[i]) = self.mount_forces(i, &k.mount_lo[i], &k.mount_hi[i]);
             }
         }
-        f.seat = self.seat_forces(&k.seat, &k.driver);
+        f.seat = self.seat_forces(&k.seat, &k.seat_horizontal, &k.driver);
         let mut s = [0.0; 2];
         let mut sdot = [0.0; 2];
         if sw.front_suspension {
@@ -172,17 +171,20 @@ impl SpatialModel {
         (spring::force(self.pre.mount[i], c.k_mz[i], c.c_mz[i], sz, lo.v[2] - hi.v[2]), spring::force(0.0, c.k_my[i], c.c_my[i], sy, lo.v[1] - hi.v[1]))
     }
 
-    /// Seat forces [N] on the driver from the seat base (vertical about its preload, lateral
-    /// and, with the fore-aft compliance, fore-aft).
+    /// Seat forces [N] on the driver from the cabin: vertical about its preload from the seat
+    /// base `seat`, lateral and (with the fore-aft compliance) fore-aft from the point
+    /// `horizontal` of the seat frame (`seat.horizontal_spring_height` above the base), each on
+    /// the world-axis displacement difference of its ends.
     #[inline(always)]
-    pub(crate) fn seat_forces(&self, seat: &Loc3, driver: &SPoint) -> [f64; 3] {
+    pub(crate) fn seat_forces(&self, seat: &Loc3, horizontal: &Loc3, driver: &SPoint) -> [f64; 3] {
         let c = &self.cfg;
         let d = self.design();
-        let (s0, d0) = (&d.seat, &d.driver);
-        let comp = |k: usize| (seat.r[k] - s0.r[k]) - (driver.r[k] - d0.r[k]);
-        let rate = |k: usize| seat.v[k] - driver.v[k];
-        let fx = if c.ssw.seat_fore_aft { spring::force(0.0, c.k_dx, c.c_dx, comp(0), rate(0)) } else { 0.0 };
-        [fx, spring::force(0.0, c.k_dy, c.c_dy, comp(1), rate(1)), spring::force(self.pre.seat, c.c.k_d, c.c.c_d, comp(2), rate(2))]
+        let d0 = &d.driver;
+        let comp = |p: &Loc3, p0: &Loc3, k: usize| (p.r[k] - p0.r[k]) - (driver.r[k] - d0.r[k]);
+        let rate = |p: &Loc3, k: usize| p.v[k] - driver.v[k];
+        let (h, h0) = (horizontal, &d.seat_horizontal);
+        let fx = if c.ssw.seat_fore_aft { spring::force(0.0, c.k_dx, c.c_dx, comp(h, h0, 0), rate(h, 0)) } else { 0.0 };
+        [fx, spring::force(0.0, c.k_dy, c.c_dy, comp(h, h0, 1), rate(h, 1)), spring::force(self.pre.seat, c.c.k_d, c.c.c_d, comp(seat, &d.seat, 2), rate(seat, 2))]
     }
 
     /// Lateral force [N] of the sway restraint on the lower links at the lower hitch point: the

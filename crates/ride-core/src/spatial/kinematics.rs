@@ -115,6 +115,19 @@ impl SFrame {
         }
     }
 
+    /// The lowest point of a wheel of radius `r` [m] in the wheel's own plane, its hub fixed in
+    /// this frame at `p` and the wheel turning with the frame: the lowest point of the disc,
+    /// r (0, sin theta, -cos theta) from the hub for the frame's roll theta (a cambered wheel
+    /// touches the ground r sin theta aside of the hub; the pitch turns the disc in its plane
+    /// and leaves its lowest point under the hub), with the velocity of that material point
+    /// v_hub + w x d and its arm (the switch `wheel_plane_contact`, docs/model.md section 13).
+    #[inline(always)]
+    pub fn below_in_plane(&self, p: V3, r: f64) -> Loc3 {
+        let hub = self.locate(p);
+        let d = [0.0, r * self.att.st, -r * self.att.ct];
+        Loc3 { r: add(hub.r, d), v: add(hub.v, cross(self.w(), d)), arm: add(hub.arm, d) }
+    }
+
     /// The point fixed at `p` with its Jacobian rows: J_o + (e_x x a) jt + (n x a) jp, and its
     /// convective acceleration gamma_o + alpha_conv x a + w x (w x a). Only for frames whose
     /// roll and pitch rows do not carry two different leaves (the chassis, the axle, the hitch

@@ -16,7 +16,7 @@ use super::{SKin, SpatialModel, ModelError, NY, Y_VA, Y_VB};
 use crate::road::WheelTracks;
 
 /// Output channels, SI units: the planar model's 32 first, in its order.
-pub const CHANNELS: [&str; 62] = [
+pub const CHANNELS: [&str; 68] = [
     // the planar channels (model/outputs.rs), the same quantities
     "seat_acc_z", "cabin_floor_acc_z", "cabin_acc_z", "cabin_acc_pitch", "chassis_acc_x", "chassis_acc_z",
     "chassis_acc_pitch", "implement_acc_z", "implement_acc_pitch", "front_tyre_load", "rear_tyre_load",
@@ -35,6 +35,10 @@ pub const CHANNELS: [&str; 62] = [
     "left_strut_deflection", "right_strut_deflection", "left_strut_force", "right_strut_force",
     "cabin_lateral_mount_force", "seat_lateral_force", "seat_longitudinal_force", "implement_sway",
     "implement_sway_force",
+    // what accelerometers fixed to the seat pad and to the cabin floor read: the specific force
+    // a - g in the cabin's axes, less its static value (g on z)
+    "seat_pad_acc_x", "seat_pad_acc_y", "seat_pad_acc_z", "cabin_floor_sensor_acc_x",
+    "cabin_floor_sensor_acc_y", "cabin_floor_sensor_acc_z",
 ];
 
 /// Number of output channels.
@@ -152,5 +156,21 @@ impl SpatialModel {
         out[57] = f.mount_y.iter().sum();
         out[58] = f.seat[1];
         out[59] = f.seat[0];
+        let g = c.c.g;
+        for (base, a) in [(62, seat), (65, floor)] {
+            let sensed = sensor_reading(&k.cabin.att, a, g);
+            out[base..base + 3].copy_from_slice(&sensed);
+        }
     }
+}
+
+/// What an accelerometer fixed to a body of attitude `att` reads at a point of world
+/// acceleration `a` [m/s^2]: the specific force a - g_vec (g_vec = (0, 0, -g)) in the body's
+/// axes, less its value at rest (g on z). Lateral: y'' cos theta + (z'' + g) sin theta, so
+/// that a cabin rolled by theta adds g sin theta to the lateral reading (ISO 2631-1 measures
+/// on the seat surface, in the axes of the seated body: clause 4 and Figure 1).
+#[inline(always)]
+pub fn sensor_reading(att: &crate::vec3::Attitude, a: [f64; 3], g: f64) -> [f64; 3] {
+    let b = att.unrotate([a[0], a[1], a[2] + g]);
+    [b[0], b[1], b[2] - g]
 }

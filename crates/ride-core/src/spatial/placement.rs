@@ -36,15 +36,23 @@ pub struct SKin {
     pub axle: SFrame,
     pub cabin: SFrame,
     pub driver: SPoint,
-    /// The seat base on the cabin floor.
+    /// The seat base on the cabin floor (the cabin end of the seat's vertical spring-damper).
     pub seat: Loc3,
+    /// The cabin end of the seat's lateral and fore-aft spring-dampers, `seat.horizontal_spring_height`
+    /// above the seat base.
+    pub seat_horizontal: Loc3,
     /// Per wheel (FL, FR, RL, RR): the hub and the contact, the wheel's lowest point under the
     /// hub ([`SFrame::below`]; the wheel turns with its carrier: front the axle, rear the
-    /// chassis). The vertical tyre force acts on the vertical through the hub, its deflection
-    /// the road less the hub's vertical displacement; the longitudinal and lateral forces act
+    /// chassis) or, with `wheel_plane_contact`, the lowest point in the wheel's plane
+    /// ([`SFrame::below_in_plane`]). The vertical tyre force acts on the vertical through the
+    /// hub (through the contact with `wheel_plane_contact`), its deflection the road less that
+    /// point's vertical displacement ([`SKin::vertical`]); the longitudinal and lateral forces act
     /// at the contact.
     pub hub: [Loc3; 4],
     pub ground: [Loc3; 4],
+    /// Whether the vertical tyre forces act at the contacts (`wheel_plane_contact`), else at
+    /// the hubs.
+    pub vertical_at_contact: bool,
     /// Cylinder tops on the chassis and bottoms on the axle (L, R).
     pub cyl_top: [Loc3; 2],
     pub cyl_bot: [Loc3; 2],
@@ -53,6 +61,15 @@ pub struct SKin {
     pub mount_hi: [Loc3; 4],
     pub hitch: Option<SHitch>,
     pub hitch_failed: bool,
+}
+
+impl SKin {
+    /// The point of tyre i whose vertical displacement deflects it and where its vertical force
+    /// acts: the hub, or the contact with `wheel_plane_contact`.
+    #[inline(always)]
+    pub fn vertical(&self, i: usize) -> &Loc3 {
+        if self.vertical_at_contact { &self.ground[i] } else { &self.hub[i] }
+    }
 }
 
 /// Tyre spring and spring-damper forces [N] (FL, FR, RL, RR) and cylinder compressions [m] and
@@ -98,9 +115,10 @@ impl SpatialModel {
         let axle = self.axle_frame(&chassis, q, qd);
         let cabin = self.cabin_frame(&chassis, q, qd);
         let seat = cabin.locate(c.c_seat);
+        let seat_horizontal = cabin.locate(c.c_seat_horizontal);
         let driver = self.driver_point(&cabin, q, qd);
         let hub = [axle.locate(c.a_front_hub[0]), axle.locate(c.a_front_hub[1]), chassis.locate(c.p_rear_hub[0]), chassis.locate(c.p_rear_hub[1])];
-        let ground = [axle.below(c.a_front_hub[0], c.radius[0]), axle.below(c.a_front_hub[1], c.radius[1]), chassis.below(c.p_rear_hub[0], c.radius[2]), chassis.below(c.p_rear_hub[1], c.radius[3])];
+        let ground = self.contacts(&axle, &chassis);
         let (mut hitch, mut hitch_failed) = (None, false);
         if sw.implement {
             match self.hitch_at(&chassis, q, qd) {
@@ -120,8 +138,10 @@ impl SpatialModel {
             cabin,
             driver,
             seat,
+            seat_horizontal,
             hub,
             ground,
+            vertical_at_contact: c.ssw.wheel_plane_contact,
             cyl_top: [chassis.locate(c.p_cyl[0]), chassis.locate(c.p_cyl[1])],
             cyl_bot: [axle.locate(c.a_cyl[0]), axle.locate(c.a_cyl[1])],
             mount_lo: core::array::from_fn(|i| chassis.locate(c.p_mount_lo[i])),
@@ -129,6 +149,15 @@ impl SpatialModel {
             hitch,
             hitch_failed,
         }
+    }
+
+    /// The tyre contacts FL, FR, RL, RR: under the hubs in world axes, or in the wheels' planes
+    /// with `wheel_plane_contact`.
+    #[inline(always)]
+    pub(crate) fn contacts(&self, axle: &SFrame, chassis: &SFrame) -> [Loc3; 4] {
+        let c = &self.cfg;
+        let at = |f: &SFrame, p: V3, r: f64| if c.ssw.wheel_plane_contact { f.below_in_plane(p, r) } else { f.below(p, r) };
+        [at(axle, c.a_front_hub[0], c.radius[0]), at(axle, c.a_front_hub[1], c.radius[1]), at(chassis, c.p_rear_hub[0], c.radius[2]), at(chassis, c.p_rear_hub[1], c.radius[3])]
     }
 
     /// The front axle: its centre guided by the chassis pivot point (x, y), at the height of
@@ -222,11 +251,15 @@ impl SpatialModel {
         let chassis = chassis_frame(q, qd, [0.0; 3]);
         let axle = self.axle_frame(&chassis, q, qd);
         let d = self.design();
-        let hub = [axle.locate(c.a_front_hub[0]), axle.locate(c.a_front_hub[1]), chassis.locate(c.p_rear_hub[0]), chassis.locate(c.p_rear_hub[1])];
+        let points = if c.ssw.wheel_plane_contact {
+            self.contacts(&axle, &chassis)
+        } else {
+            [axle.locate(c.a_front_hub[0]), axle.locate(c.a_front_hub[1]), chassis.locate(c.p_rear_hub[0]), chassis.locate(c.p_rear_hub[1])]
+        };
         let mut spring = [0.0; 4];
         let mut law = [0.0; 4];
         for i in 0..4 {
-            (spring[i], law[i]) = self.tyre_laws(t, i, &hub[i], &d.hub[i], road);
+            (spring[i], law[i]) = self.tyre_laws(t, i, &points[i], d.vertical(i), road);
         }
         let mut s = [0.0; 2];
         let mut sdot = [0.0; 2];

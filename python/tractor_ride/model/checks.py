@@ -1,0 +1,119 @@
+"""Plausibility of a run: its road, its reach, its output rate, the road's strips on the
+spatial model (before the run) and its tyre loads (after it).
+
+The rules are those of :data:`tractor_ride.plausibility.RULES`; this module applies the ones
+that need a run's whole set of inputs: :func:`check_inputs` before any work (refusing or
+warning), :func:`check_loads` on a result (warning).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..comfort.weighting import lowest_rate
+from ..errors import ParameterError
+from ..plausibility import TYRE_LOAD_FACTOR, warn
+from ..road import Profile, Track, WheelInputs
+from ..road.checks import check_plausible
+from ..road.wheels import LEAD_IN
+
+__all__ = ["check_inputs", "check_loads"]
+
+
+def _one_strip(road) -> bool:
+    """Whether a road gives both wheel tracks the same profile."""
+    if isinstance(road, Track):
+        return bool(np.array_equal(road.left, road.right))
+    if isinstance(road, (Profile, WheelInputs)):
+        return True
+    if hasattr(road, "front_left"):
+        return bool(np.array_equal(road.front_left, road.front_right)
+                    and np.array_equal(road.rear_left, road.rear_right))
+    return False
+
+
+def check_inputs(road, speed: float, duration, wheelbase: float, fs: float, model: str,
+                 stacklevel: int = 4) -> None:
+    """The plausibility rules of a run's inputs, before any work.
+
+    Parameters
+    ----------
+    road : Profile, Track, WheelInputs or TwoTrackWheelInputs
+        The road of the run.
+    speed : float
+        Forward speed [m/s].
+    duration : float or None
+        Simulated time [s]; None: until the rear axle has left the road.
+    wheelbase : float
+        Distance between the axles [m].
+    fs : float
+        Output sample rate [Hz].
+    model : {"planar", "spatial"}
+        The assembly.
+    stacklevel : int
+        Of the warnings (the caller's caller by default).
+
+    Raises
+    ------
+    RoadError
+        For a profile beyond any road (rules "road roughness", "road slope").
+    ParameterError
+        For a duration whose run never reaches the road (rule "reach").
+    """
+    if isinstance(road, Profile):
+        check_plausible(road)
+        if duration is not None:
+            reach = duration * speed
+            if reach <= LEAD_IN:
+                raise ParameterError(
+                    f"duration = {duration:g} s at {speed:g} m/s covers {reach:.3g} m: the front "
+                    f"wheel never leaves the flat {LEAD_IN:g}-m lead-in before the road, so every "
+                    f"result would be round-off; allowed duration > {LEAD_IN / speed:.4g} s")
+            if reach <= LEAD_IN + wheelbase:
+                warn(f"duration = {duration:g} s at {speed:g} m/s: the rear wheel, one wheelbase "
+                     f"({wheelbase:.3g} m) behind, never reaches the road (it needs "
+                     f"{(LEAD_IN + wheelbase) / speed:.4g} s)", stacklevel)
+    if model == "spatial" and _one_strip(road):
+        warn("the spatial model runs on a road with one strip: both wheel tracks get the same "
+             "profile, so the tractor neither rolls nor moves laterally and its roll and lateral "
+             "metrics are zero (SEAT per axis undefined); give a two-strip Track "
+             "(tr.road.track(...), tr.road.iso8608_two_track(...), tr.road.load_track(...))",
+             stacklevel)
+    low = lowest_rate("Wk")
+    if fs < low:
+        warn(f"fs = {fs:g} Hz is below {math.ceil(low):g} Hz, the lowest rate of a record the "
+             f"ISO 2631-1 weightings can be applied to: Response.comfort() and the weighted "
+             f"metrics of this run will be refused", stacklevel)
+
+
+def check_loads(channels, equilibrium, stacklevel: int = 4) -> None:
+    """Warn when a tyre's peak load exceeds :data:`~tractor_ride.plausibility.TYRE_LOAD_FACTOR`
+    times its static load (rule "tyre load").
+
+    Parameters
+    ----------
+    channels : mapping of str to numpy.ndarray
+        The run's channels [N]; the total tyre loads ``<tyre>_tyre_load`` that were recorded
+        are judged (the planar front and rear, the spatial model's per wheel).
+    equilibrium : mapping of str to float
+        The static loads at rest, by the same names [N].
+    stacklevel : int
+        Of the warning.
+    """
+    worst = None
+    for name, load in channels.items():
+        if not name.endswith("_tyre_load") or name not in equilibrium:
+            continue
+        static = float(equilibrium[name])
+        if not static > 0 or load.size == 0:
+            continue
+        ratio = float(np.max(load)) / static
+        if ratio > TYRE_LOAD_FACTOR and (worst is None or ratio > worst[1]):
+            worst = (name, ratio, static)
+    if worst is not None:
+        name, ratio, static = worst
+        warn(f"{name} peaks at {ratio:.3g} times its static load of {static:.4g} N, beyond "
+             f"{TYRE_LOAD_FACTOR:g} times: the tyre deflects far beyond its static deflection, "
+             f"where the linear tyre law no longer holds (is the road's unit right?)", stacklevel)

@@ -1,0 +1,195 @@
+"""Plausibility rules: inputs and results that are valid numbers but no tractor ride.
+
+A value can pass every type and range check and still be a mistake: a length typed in mm where
+metres are read, a road profile in mm, an output rate too low for the weighting it feeds, a
+run too short to reach the road. This module holds each such rule once: its limit, whether it
+refuses (a :class:`~tractor_ride.errors.TractorRideError` before any work) or warns (a
+:class:`~tractor_ride.errors.PlausibilityWarning` through :mod:`warnings`), and its reason.
+:data:`RULES` lists them all (docs: "Plausibility checks" in docs/validation.md); the entry
+points that apply them are named there.
+
+The parameter bands themselves (each parameter's plausible and physical range) are in the
+schema, :mod:`tractor_ride.params.bands`; the ISO 8608 class limits in
+:mod:`tractor_ride.road.iso8608`; the weightings' frequency ranges in
+:mod:`tractor_ride.comfort.weighting`. This module knows nothing of them beyond the numbers
+passed in, so that it sits below all of them.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+from .errors import PlausibilityWarning
+from .units import DIMENSIONS, SI_UNIT
+
+__all__ = ["Rule", "RULES", "TYRE_LOAD_FACTOR", "ROAD_SLOPE_MAX", "ROAD_GD_MAX",
+           "NO_MOTION_RATIO", "warn", "lowest_rate", "probable_units", "unit_hint",
+           "is_motionless", "rules_table"]
+
+#: Peak tyre load over its static load above which a run warns [-] (:data:`RULES`).
+TYRE_LOAD_FACTOR = 4.0
+#: Steepest slope of a road profile between two of its points [-] (rise over run) a run takes.
+ROAD_SLOPE_MAX = 10.0
+#: Largest roughness Gd(n0) [m^3] fitted to a road that a run takes: one class beyond ISO 8608
+#: class H, 4 times its upper limit of 524 288e-6 m^3 (ISO 8608:2016 Table 1: the class
+#: geometric mean 262 144e-6 m^3 times 2). The fit of one realisation scatters by 10-20 %
+#: about its roughness (tests/test_road.py), so a road of class H's upper limit passes; a
+#: profile in mm read as metres is 10^6 times rougher.
+ROAD_GD_MAX = 4 * 524288e-6
+#: A channel whose RMS is at most this fraction of the largest RMS of the channels it is
+#: judged with carries no motion: it is round-off [-] (:func:`is_motionless`).
+NO_MOTION_RATIO = 1e-9
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One plausibility rule.
+
+    Attributes
+    ----------
+    name : str
+        Short name.
+    applies_to : str
+        The input or result it judges.
+    limit : str
+        The limit, with its unit.
+    action : str
+        ``"refuse"`` (an error before any work) or ``"warn"`` (a PlausibilityWarning).
+    reason : str
+        Why the limit is where it is.
+    where : str
+        The entry points that apply it.
+    """
+
+    name: str
+    applies_to: str
+    limit: str
+    action: str
+    reason: str
+    where: str
+
+
+RULES: tuple[Rule, ...] = (
+    Rule("output rate", "fs of a record a frequency-weighted metric is computed from",
+         "fs >= 2 x the upper edge of the weighting's frequency range: 178.3 Hz for Wk, Wd, Wc, "
+         "We, Wj, Wb (one-third-octave bands 0.5-80 Hz, upper edge 89.1 Hz), 1.12 Hz for Wf "
+         "(0.1-0.5 Hz)", "refuse",
+         "a sampled record holds no content above fs/2; below that rate the weighting's band "
+         "(ISO 2631-1:1997 clause 6.4, Table 1) is cut and the weighted RMS, VDV and MTVV drop "
+         "(the CF700 case IV at 2 m/s on synthetic-100m: seat Wk RMS 0.339 m/s^2 at 1 Hz, "
+         "0.920 m/s^2 at 500 Hz)",
+         "tr.comfort.weight and every metric on it, Response.comfort(); tr.simulate warns when "
+         "its fs is below the Wk rate; the command line and the studies refuse it before the runs"),
+    Rule("road roughness", "a road profile's ISO 8608 roughness Gd(n0)",
+         f"Gd(n0) <= {ROAD_GD_MAX:.4g} m^3, one class (a factor 4) beyond the upper limit of "
+         f"class H", "refuse",
+         "ISO 8608 classes end at H; the class beyond it leaves room for the 10-20 % scatter of "
+         "a fit; a profile in mm read as metres is a million times rougher (class D becomes "
+         "'class H' in the fit)",
+         "tr.simulate, tr.simulate_many and the studies (Profile, Track); tractor-ride road inspect"),
+    Rule("road slope", "the steepest slope of a road profile between two of its points",
+         f"|dz/dx| <= {ROAD_SLOPE_MAX:g}", "refuse",
+         "no tyre follows a face steeper than 10:1 (84 degrees); the model's contact point would "
+         "take it as a jump; profiles in mm have slopes of order 30-100",
+         "tr.simulate, tr.simulate_many and the studies (Profile, Track); tractor-ride road inspect"),
+    Rule("parameter range", "each parameter against its physical range (schema)",
+         "the physical range of tr.params.bands (e.g. chassis.front_axle_distance <= 10 m)",
+         "refuse", "beyond it no tractor exists; the message names the unit the value "
+                   "probably meant ('1348 m: did you mean 1348 mm?')",
+         "tr.Params, tr.load_params, every parameter file and --set"),
+    Rule("parameter plausible band", "each parameter against its plausible band (schema)",
+         "the plausible band of tr.params.bands (e.g. chassis.mass 500-20 000 kg)", "warn",
+         "within the physical range but outside any tractor of the kind the model describes; "
+         "the message names the unit the value probably meant",
+         "tr.Params, tr.load_params, every parameter file and --set"),
+    Rule("reach", "a run's duration at its speed against the flat lead-in before the road",
+         "duration x speed > lead-in (2 m) for the front wheel; the rear wheel, one wheelbase "
+         "later, warns", "refuse",
+         "a run that never leaves the lead-in has metrics of round-off (about 1e-11) that look "
+         "like a smooth road", "tr.simulate, tr.simulate_many and the studies (Profile, Track)"),
+    Rule("one-strip road on the spatial model", "a Profile (one strip) under both wheel tracks",
+         "a two-strip Track for roll and lateral motion", "warn",
+         "both sides then get the same profile, so the tractor neither rolls nor moves laterally; "
+         "its roll and lateral metrics are round-off", "tr.simulate(model='spatial') and the studies"),
+    Rule("no motion", "a channel whose RMS is round-off (a spatial run on one strip, an axis "
+                      "without excitation)",
+         f"RMS <= {NO_MOTION_RATIO:g} x the largest RMS of the channels judged with it", "report",
+         "its RMS is reported as 0 and a ratio of it (SEAT per axis) as undefined (NaN), not as "
+         "a ratio of two round-off values", "tr.comfort.seat_exposure, Response.comfort()"),
+    Rule("tyre load", "the peak tyre load of a run against its static load",
+         f"peak <= {TYRE_LOAD_FACTOR:g} x static", "warn",
+         "at 4 times its static load the tyre deflects 4 times its static deflection (120 mm "
+         "front, 275 mm rear with CF700), near the section height of such tyres, where the "
+         "linear tyre law no longer holds; a road in mm gives 9 times",
+         "tr.simulate, tr.simulate_many (the runs that record the tyre loads)"),
+)
+
+
+def warn(message: str, stacklevel: int = 3) -> None:
+    """Issue a :class:`~tractor_ride.errors.PlausibilityWarning` (shown once per message and
+    place by Python's default filter; the command line prints it as one line)."""
+    warnings.warn(message, PlausibilityWarning, stacklevel=stacklevel)
+
+
+def lowest_rate(upper_band_edge: float) -> float:
+    """The lowest sample rate [Hz] whose Nyquist frequency holds a band up to ``upper_band_edge``
+    [Hz]: twice the edge (the "output rate" rule of :data:`RULES`)."""
+    return 2.0 * float(upper_band_edge)
+
+
+def probable_units(value: float, dimension: str, band: tuple[float, float]) -> list[str]:
+    """The units of ``dimension`` in which the bare number ``value`` would lie in ``band``.
+
+    Parameters
+    ----------
+    value : float
+        The number as given (read in the SI unit of ``dimension``).
+    dimension : str
+        One of :data:`tractor_ride.units.DIMENSIONS`.
+    band : (float, float)
+        The plausible band [SI].
+
+    Returns
+    -------
+    list of str
+        Unit spellings other than the SI one, most common first (for example ``["mm"]`` for
+        1348 as a length of 0.3-4 m), empty when none fits.
+    """
+    lo, hi = band
+    if not (math.isfinite(value) and value != 0):
+        return []
+    out, seen = [], set()
+    for unit, factor in DIMENSIONS.get(dimension, {}).items():
+        if factor == 1.0 or not unit or factor in seen:
+            continue
+        seen.add(factor)
+        if lo <= value * factor <= hi:
+            out.append(unit)
+    return out
+
+
+def unit_hint(value: float, dimension: str, band: tuple[float, float]) -> str:
+    """``"; did you mean 1348 mm?"`` for a bare number that fits ``band`` in another unit of its
+    dimension (:func:`probable_units`), else ``""``."""
+    units = probable_units(value, dimension, band)
+    if not units:
+        return ""
+    shown = " or ".join(f"{value:g} {u}" for u in units[:2])
+    return f"; did you mean {shown}? (a bare number is read in {SI_UNIT[dimension]})"
+
+
+def is_motionless(rms: float, reference: float) -> bool:
+    """Whether a channel of RMS ``rms`` carries no motion beside channels whose largest RMS is
+    ``reference`` (both in one unit): at most :data:`NO_MOTION_RATIO` of it, or exactly 0."""
+    return not (rms > NO_MOTION_RATIO * reference) or rms == 0.0
+
+
+def rules_table() -> str:
+    """:data:`RULES` as a Markdown table (the one docs/validation.md shows)."""
+    esc = lambda text: text.replace("|", "\\|")  # noqa: E731
+    rows = ["| rule | judges | limit | action | why | applied by |", "|---|---|---|---|---|---|"]
+    rows += [f"| {r.name} | {esc(r.applies_to)} | {esc(r.limit)} | {r.action} | {esc(r.reason)} | "
+             f"{esc(r.where)} |" for r in RULES]
+    return "\n".join(rows)

@@ -1,0 +1,199 @@
+"""Plausibility rules (tractor_ride.plausibility): each silent wrong answer of issue 21 refused
+or warned, each rule where it is applied, and no rule that fires on the inputs a study uses."""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import tractor_ride as tr
+from tractor_ride import plausibility
+from tractor_ride.comfort.weighting import FREQUENCY_RANGES, check_rate, lowest_rate, weight, weighting_response
+from tractor_ride.errors import ParameterError, PlausibilityWarning, RoadError
+from tractor_ride.params import SCHEMA, load_params
+from tractor_ride.road.checks import check_plausible, road_figures
+from tractor_ride.road.iso8608 import CLASS_LIMITS
+
+
+def _no_warning(fn, *args, **kwargs):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", PlausibilityWarning)
+        return fn(*args, **kwargs)
+
+
+# --- output rate -------------------------------------------------------------------------
+
+def test_lowest_rates_are_twice_the_upper_band_edges():
+    # ISO 2631-1 Table 1: one-third-octave bands 0.5-80 Hz nominal (exact centre 10^1.9 Hz),
+    # upper edge of the 80-Hz band 10^1.95 = 89.13 Hz; Wf 0.1-0.5 Hz, edge 10^-0.25 Hz
+    assert lowest_rate("Wk") == pytest.approx(2 * 10 ** 1.95)
+    assert lowest_rate("Wd") == pytest.approx(178.25, abs=0.01)
+    assert lowest_rate("Wf") == pytest.approx(2 * 10 ** -0.25)
+    assert set(FREQUENCY_RANGES) == set(tr.comfort.WEIGHTINGS)
+
+
+def test_weighting_at_the_lowest_rate_is_exact_to_the_top_band():
+    # the rule is not arbitrary: at the lowest rate an 80-Hz sine is still weighted by the
+    # analogue response (the FFT realisation holds the band up to fs/2)
+    fs = math.ceil(lowest_rate("Wk"))
+    t = np.arange(0, 30.0, 1 / fs)
+    y = weight(np.sin(2 * np.pi * 80.0 * t), fs, "Wk")[t > 20]
+    amp = np.sqrt(2) * np.std(y)
+    assert amp == pytest.approx(abs(weighting_response("Wk", 80.0)), rel=5e-3)
+
+
+def test_a_rate_too_low_for_the_weighting_is_refused_naming_the_lowest():
+    x = np.random.default_rng(1).standard_normal(1000)
+    with pytest.raises(ParameterError, match=r"fs = 1 Hz is too low for the Wk.*fs >= 179 Hz"):
+        tr.comfort.weighted_rms(x, 1.0)
+    with pytest.raises(ParameterError, match="Wd"):
+        tr.comfort.vdv(x, 100.0, "Wd")
+    tr.comfort.weighted_rms(x, 2.0, "Wf")  # motion sickness: 0.1-0.5 Hz needs 1.12 Hz only
+    assert check_rate(179.0) == 179.0
+
+
+def test_simulate_warns_and_comfort_refuses_a_record_too_coarse():
+    road = tr.road.track("synthetic-100m")
+    with pytest.warns(PlausibilityWarning, match="fs = 1 Hz is below 179 Hz"):
+        res = tr.simulate(None, road, 2.0, fs=1.0, duration=20.0)
+    with pytest.raises(ParameterError, match="too low for the Wk"):
+        res.comfort()
+    with pytest.raises(ParameterError, match="too low"):
+        tr.studies.cases(None, road, 2.0, fs=100.0, cases=["I"])
+
+
+# --- roads -------------------------------------------------------------------------------
+
+def test_a_road_in_millimetres_is_refused_asking_for_the_unit():
+    p = tr.road.iso8608("D", length=100, seed=1)
+    mm = tr.Profile(p.distance, 1000 * p.elevation, name="in-mm")
+    with pytest.raises(RoadError, match=r"'in-mm'.*beyond class H.*slope.*is the unit mm\?"):
+        tr.simulate(None, mm, 2.0)
+    # a profile of 10 m RMS (the issue's): refused too, in the API as in a sweep
+    x = np.arange(0, 60, 0.05)
+    wild = tr.Profile(x, 10 * np.random.default_rng(2).standard_normal(x.size), name="wild")
+    with pytest.raises(RoadError, match="no road is like this"):
+        tr.simulate_many([None], wild, 2.0)
+    # a five-point file in mm has no ISO 8608 fit, its slope refuses it
+    five = tr.Profile([0, 1, 2, 3, 4], [0, 20, -15, 30, 0], name="five")
+    assert road_figures(five)[0].gd_n0 is None
+    with pytest.raises(RoadError, match="slope 45.*is the unit mm"):
+        check_plausible(five)
+
+
+@pytest.mark.parametrize("road_class", list("ABCDEFGH"))
+def test_every_iso8608_class_passes(road_class):
+    # up to the top of class H, seeded realisations of every class are roads
+    gd = CLASS_LIMITS[road_class][1] * 0.99
+    p = tr.road.iso8608(gd_n0=gd, length=200, seed=4)
+    check_plausible(p)
+    assert plausibility.ROAD_GD_MAX == 4 * CLASS_LIMITS["H"][1]
+
+
+def test_the_shipped_tracks_pass():
+    for name in tr.road.TRACKS:
+        check_plausible(tr.road.track(name))
+
+
+def test_a_track_is_judged_strip_by_strip():
+    x = np.arange(0, 100, 0.05)
+    left = tr.road.iso8608("C", length=100, seed=1).elevation[: x.size]
+    right = left.copy()
+    right[500] += 1.0  # a 1-m spike in one strip: slope 20
+    with pytest.raises(RoadError, match="right strip"):
+        check_plausible(tr.road.Track.from_strips(x, left, right, name="spiked"))
+
+
+# --- parameters --------------------------------------------------------------------------
+
+def test_a_length_typed_in_mm_is_refused_naming_mm():
+    with pytest.raises(ParameterError, match=r"front_axle_distance = 1348.*did you mean 1348 mm\?"):
+        load_params({"chassis": {"front_axle_distance": 1348}})
+    with pytest.raises(ParameterError, match=r"accumulator_a_volume = 0.5.*did you mean 0.5 L\?"):
+        load_params({"strut.accumulator_a_volume": 0.5})
+    # text with a unit is read as given: no hint to the unit it already has
+    with pytest.raises(ParameterError) as info:
+        load_params({"chassis.front_axle_distance": "1348 m"})
+    assert "did you mean" not in str(info.value)
+
+
+def test_a_value_outside_its_plausible_band_warns_naming_the_unit():
+    with pytest.warns(PlausibilityWarning, match=r"accumulator_a_precharge = 60 .*plausible band.*60 MPa|60 bar"):
+        load_params({"strut.accumulator_a_precharge": 60})
+    with pytest.warns(PlausibilityWarning, match="chassis.mass = 50000"):
+        tr.default_params().replace(**{"chassis.mass": 50000.0})
+
+
+def test_every_default_and_every_study_range_lies_in_its_band():
+    _no_warning(tr.default_params)
+    for name, spec in SCHEMA.items():
+        if spec.choices:
+            continue
+        lo, hi = spec.plausible
+        assert lo <= spec.default <= hi, name
+        assert lo >= spec.low or (lo == spec.low and not spec.low_open), name
+        assert hi <= spec.high, name
+    from tractor_ride.studies.reproduce import RANGES
+
+    for name, r in RANGES.items():
+        if name in SCHEMA:
+            lo, hi = SCHEMA[name].plausible
+            assert lo <= r.low and r.high <= hi, (name, r.low, r.high, (lo, hi))
+    # Figures 13-15: orifices 1-4 mm, gas volume 0.3-1 L, precharge 5-7 MPa
+    _no_warning(load_params, {"strut.orifice_a_area": "1 mm", "strut.accumulator_a_volume": "1 L",
+                              "strut.accumulator_a_precharge": "5 MPa"})
+    _no_warning(load_params, {"strut.orifice_a_area": "4 mm", "strut.accumulator_a_volume": "0.3 L",
+                              "strut.accumulator_a_precharge": "7 MPa"})
+    _no_warning(load_params, "cf700-table2-fit")
+
+
+def test_probable_units():
+    assert plausibility.probable_units(1348, "length", (0.3, 4.0)) == ["mm"]
+    assert plausibility.probable_units(6, "pressure", (0.5e6, 20e6)) == ["MPa", "bar"]
+    assert plausibility.probable_units(1.3, "length", (0.3, 4.0)) == []
+    assert plausibility.unit_hint(1.3, "length", (0.3, 4.0)) == ""
+
+
+# --- runs --------------------------------------------------------------------------------
+
+def test_a_run_that_never_reaches_the_road_is_refused():
+    road = tr.road.track("synthetic-100m")
+    with pytest.raises(ParameterError, match=r"duration = 2 s at 1 m/s covers 2 m.*lead-in.*> 2 s"):
+        tr.simulate(None, road, 1.0, duration=2.0)
+    with pytest.raises(ParameterError, match="never leaves"):
+        tr.studies.sweep(None, road, vary={"speed": [1.0]}, duration=2.0)
+    with pytest.warns(PlausibilityWarning, match="rear wheel.*never reaches the road"):
+        tr.simulate(None, road, 2.0, duration=1.5, channels=["seat_acc_z"], states=False)
+
+
+def test_tyre_loads_of_many_times_the_static_load_warn():
+    rough = tr.road.iso8608("H", length=60, seed=3)
+    with pytest.warns(PlausibilityWarning, match=r"tyre_load peaks at \d+(\.\d+)? times its static load"):
+        tr.simulate(None, rough, 2.0, case="I", channels=["front_tyre_load", "rear_tyre_load"], states=False)
+    _no_warning(tr.simulate, None, tr.road.iso8608("C", length=60, seed=3), 2.0, case="I",
+                channels=["front_tyre_load", "rear_tyre_load"], states=False)
+
+
+def test_the_spatial_model_on_one_strip_warns_and_reports_no_noise():
+    road = tr.road.iso8608("C", length=40, seed=1)
+    with pytest.warns(PlausibilityWarning, match="one strip"):
+        res = tr.simulate(None, road, 2.0, model="spatial")
+    c = res.comfort()
+    # the issue: seat_y_seat = 1.456, a ratio of two round-off values
+    assert math.isnan(c["seat_y_seat"])
+    assert c["seat_y_aw"] == 0.0 and c["seat_acc_y_rms"] == 0.0 and c["chassis_acc_roll_rms"] == 0.0
+    assert c["seat_z_aw"] > 0.1 and math.isfinite(c["seat_x_seat"])
+    # a two-strip track: lateral motion, SEAT y defined, no warning
+    two = tr.road.iso8608_two_track("C", length=40, seed=1)
+    c2 = _no_warning(tr.simulate, None, two, 2.0, model="spatial").comfort()
+    assert c2["seat_y_aw"] > 1e-3 and math.isfinite(c2["seat_y_seat"])
+
+
+def test_every_rule_is_listed_in_the_docs():
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "validation.md").read_text()
+    assert plausibility.rules_table() in text
