@@ -1,16 +1,15 @@
 """The HTML report: self-contained, and rendered with its figures in headless Chromium.
 
-The Chromium test needs Debian's ``chromium``; the session fixture installs it with apt-get
-when it is absent (root or passwordless sudo) and FAILS with the reason when it cannot: the
-report's rendering is part of what the project promises, so it is never skipped.
+The Chromium tests need Debian's ``chromium``; the session fixture (tests/conftest.py)
+installs it with apt-get when it is absent (root or passwordless sudo) and FAILS with the
+reason when it cannot: the report's rendering is part of what the project promises, so it is
+never skipped.
 """
 
 from __future__ import annotations
 
 import base64
-import os
 import re
-import shutil
 import subprocess
 
 import matplotlib
@@ -40,44 +39,13 @@ CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic
 # fixtures
 
 
-def _find_chromium():
-    for name in ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable"):
-        path = shutil.which(name)
-        if path:
-            return path
-    return None
-
-
-@pytest.fixture(scope="session")
-def chromium():
-    """Path of a headless-capable Chromium, installed with apt-get when absent."""
-    path = _find_chromium()
-    if path:
-        return path
-    if shutil.which("apt-get") is None:
-        pytest.fail("chromium is not installed and apt-get is not available: install "
-                    "Debian's 'chromium' package to run the report rendering test")
-    prefix = [] if os.geteuid() == 0 else ["sudo", "-n"]
-    env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
-    log = []
-    for cmd in (["apt-get", "update", "-qq"], ["apt-get", "install", "-y", "-qq", "chromium"]):
-        r = subprocess.run(prefix + cmd, capture_output=True, text=True, env=env, timeout=900)
-        log.append(r.stdout[-2000:] + r.stderr[-2000:])
-        if r.returncode != 0 and cmd[1] == "install":
-            pytest.fail("could not install chromium with apt-get (needed to render the "
-                        f"report): {' '.join(prefix + cmd)} exited {r.returncode}:\n"
-                        + "\n".join(log))
-    path = _find_chromium()
-    if not path:
-        pytest.fail("apt-get install chromium succeeded but no chromium executable is on PATH")
-    return path
-
-
 @pytest.fixture(scope="module")
-def demo_report(short_report):
-    """A report of the four cases at 2 m/s (the demo's layout), with shorter runs."""
-    out, _ = short_report
-    return out / "report.html"
+def demo_report(tmp_path_factory):
+    """The demo's report (cases I-IV at 2 m/s, the spatial run, the validation document), with
+    shorter runs."""
+    out = tmp_path_factory.mktemp("demo")
+    assert cli.main(["demo", "--duration", "3", "--fs", "200", "--out", str(out), "--quiet"]) == 0
+    return out / "demo_report.html"
 
 
 def _chromium(chromium, tmp_path, *args, timeout=120):
@@ -212,6 +180,55 @@ def test_report_renders_in_chromium_with_its_images(chromium, demo_report, tmp_p
     assert non_white > 0.05, non_white
 
 
+#: JavaScript: every table of the page with its width, the width of the box it sits in, whether
+#: that box scrolls it and whether it comes after the heading "Validation" (the project's
+#: validation document, whose generated tables are wider than any column and scroll in theirs)
+_TABLES_PROBE = r"""
+(() => { const v = [...document.querySelectorAll("h2")].find(h => h.textContent === "Validation");
+  return [...document.querySelectorAll("table")].map(t => { const box = t.parentElement;
+    return {width: t.getBoundingClientRect().width, box: box.clientWidth,
+            scrolls: /(auto|scroll)/.test(getComputedStyle(box).overflowX),
+            validation: !!(v && (v.compareDocumentPosition(t) & Node.DOCUMENT_POSITION_FOLLOWING)),
+            head: (t.querySelector("caption") || t.querySelector("th") || {}).textContent}; }); })()
+"""
+
+
+def test_the_report_fits_a_1400_px_window_and_shows_no_markup(browser, demo_report):
+    """In Chromium at 1400 px: the page does not scroll sideways (a table wider than the
+    column scrolls inside its own box), the reader sees none of the validation document's
+    ``<!-- BEGIN/END GENERATED -->`` markers, and every table of the report's own sections fits
+    the column without scrolling."""
+    layout = browser.layout(demo_report.as_uri())
+    assert layout["width"] <= layout["viewport"], (layout["width"], layout["sticking_out"][:3])
+    assert not layout["sticking_out"], layout["sticking_out"][:3]
+    assert not layout["markers"], layout["markers"][:3]
+    tables = browser.evaluate(_TABLES_PROBE)
+    own = [t for t in tables if not t["validation"]]
+    assert len(own) >= 12 and len(tables) > len(own)  # the validation document is in it
+    wide = [(t["head"], round(t["width"]), t["box"]) for t in own if t["width"] > t["box"] + 0.5]
+    assert not wide, wide
+    # a table of the validation document wider than the column scrolls in its own box
+    assert all(t["scrolls"] for t in tables if t["width"] > t["box"] + 0.5)
+
+
+def test_the_layout_probe_sees_overflow_and_markers(browser, tmp_path):
+    """The measurement itself: a page with a 3000 px table outside any scrolling box and a raw
+    marker in its text is caught; the same table in a scrolling box is not."""
+    page = tmp_path / "bad.html"
+    cells = "".join(f"<td>{'x' * 40}{i}</td>" for i in range(60))
+    page.write_text(f"<!DOCTYPE html><html><body><p>&lt;!-- BEGIN GENERATED: x --&gt;</p>"
+                    f"<table><tr>{cells}</tr></table></body></html>")
+    bad = browser.layout(page.as_uri())
+    assert bad["width"] > 3000 and bad["viewport"] == 1400
+    assert bad["sticking_out"][0]["tag"] == "table"
+    assert bad["markers"] and "BEGIN GENERATED" in bad["markers"][0]
+    page.write_text(f"<!DOCTYPE html><html><body><div style='overflow-x:auto'>"
+                    f"<table><tr>{cells}</tr></table></div></body></html>")
+    good = browser.layout(page.as_uri())
+    assert good["width"] == 1400 and not good["sticking_out"] and not good["markers"]
+    assert good["wide_tables"][0]["scrolls"]
+
+
 # ---------------------------------------------------------------------------------------------
 # what an engineer reads: units, comfort and exposure, loads and travel, solver, settings
 
@@ -273,6 +290,36 @@ def test_every_numeric_column_of_the_report_carries_its_unit(short_report):
             if cells and all(_is_number(c) for c in cells) and head not in ("value",):
                 assert re.search(r"\[[^\]]+\]", head), (head, heads)
     assert "seat_acc_z_rms" not in re.sub(r"<code>.*?</code>", "", html)  # readable names
+
+
+def test_the_report_s_own_tables_name_and_format_what_they_show(demo_report):
+    """Before the validation document: no raw metric key in a header or row label, no column
+    (nor, in a table of quantities, row) without a value, the unit of every numeric row of a
+    table of quantities in its label, and no number with more digits than it has meaning
+    (``2.0000000000000002e-07``, ``0.036000000000000004``)."""
+    html = demo_report.read_text()
+    own = html.split(">Validation</h2>")[0]
+    from tractor_ride.comfort import METRICS
+
+    tables = _tables(own)
+    assert len(tables) >= 12
+    for heads, rows in tables:
+        for key in METRICS:
+            assert key not in heads, (key, heads)
+        for j, head in enumerate(heads):
+            assert any(len(r) > j and r[j] for r in rows), ("empty column", head, heads)
+        if heads[0] == "quantity":  # a row per quantity: the unit is in the row's label
+            for r in rows:
+                assert r[0] not in METRICS, r[0]
+                if all(_is_number(c) for c in r[1:] if c):
+                    assert re.search(r"\[[^\]]+\]", r[0]), r
+    further = next(t for t in tables if t[0][:2] == ["quantity", "case I"])
+    labels = [r[0] for r in further[1]]
+    assert "seat a_w (Wk) [m/s^2]" in labels and "status" in labels
+    assert not any("roll" in lab for lab in labels)  # the planar cases have no roll metric
+    text = re.sub(r"<[^>]+>", " ", re.sub(r"data:image/png;base64,[^'\"]+", "", own))
+    assert not re.findall(r"\d\.\d{9,}", text)
+    assert "atol 2e-07" in text
 
 
 def test_comfort_and_exposure_against_2002_44_ec(short_report):

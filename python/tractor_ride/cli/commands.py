@@ -19,12 +19,15 @@ from .common import (
 
 
 def _metrics_table(metrics: dict):
+    """A row per metric key: the label a reader sees, the value and its unit
+    (:data:`tractor_ride.comfort.METRICS`)."""
     import pandas as pd
 
-    from ..comfort import METRIC_UNITS
+    from ..comfort import METRICS
 
-    return pd.DataFrame({"value": list(metrics.values()),
-                         "unit": [METRIC_UNITS.get(k, "") for k in metrics]},
+    return pd.DataFrame({"quantity": [METRICS[k].label if k in METRICS else k for k in metrics],
+                         "value": list(metrics.values()),
+                         "unit": [METRICS[k].unit if k in METRICS else "" for k in metrics]},
                         index=pd.Index(list(metrics), name="metric"))
 
 
@@ -72,7 +75,8 @@ def _cases_inputs(res, road) -> dict:
 
     runs = {c: run_inputs(m) for c, m in res.meta.get("runs", {}).items()}
     first = next(iter(runs.values()), {})
-    used = {c: ", ".join(f"{k} {v}" for k, v in r.get("solver", {}).get("used", {}).items())
+    used = {c: ", ".join(f"{k} {v:.6g}" if isinstance(v, float) else f"{k} {v}"
+                         for k, v in r.get("solver", {}).get("used", {}).items())
             for c, r in runs.items()}
     return {"speed": res.meta["speed"], "valve9": res.meta["valve9"],
             "duration": res.meta["duration"], "fs": res.meta["fs"],

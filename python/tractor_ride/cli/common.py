@@ -180,6 +180,10 @@ def _print_table(args, df, title=None, index=True) -> None:
         return
     import pandas as pd
 
+    from ..plots.report_tables import column_label
+
+    df = df.rename(columns=column_label)  # metric keys and parameters with their units
+
     def fmt(v):
         return f"{v:.4g}" if isinstance(v, float) and math.isfinite(v) else str(v)
 

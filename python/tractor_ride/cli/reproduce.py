@@ -106,7 +106,11 @@ def cmd_reproduce(args) -> int:
                                        "seed": args.seed, "grid": args.grid,
                                        "table2_speed": speed, "store": str(store)},
               params, files)
-    _print_table(args, res.counts(), f"{res!r}\nrows by section (default readings):")
+    c = res.table["result"].value_counts()
+    _print_table(args, res.counts(), f"{len(res.table)} findings: {c.get('holds', 0)} hold, "
+                                     f"{c.get('does not hold', 0)} do not, "
+                                     f"{c.get('not judgeable', 0)} cannot be judged; best "
+                                     f"readings {res.best}\nrows by section (default readings):")
     if res.meta["unavailable"]:
         _note(f"{len(res.meta['unavailable'])} reading choices not available in this build "
               f"(not run): {', '.join(res.meta['unavailable'])}")

@@ -10,14 +10,17 @@
   vector sum, and the dominant-axis A(8) and VDV of Directive 2002/44/EC;
 * :mod:`~tractor_ride.comfort.spectra` - Welch PSD, one-third-octave band RMS,
   transmissibility, dominant frequency (also ``tractor_ride.spectra``);
-* :mod:`~tractor_ride.comfort.records` - measured records and their comparison with a run.
+* :mod:`~tractor_ride.comfort.records` - measured records and their comparison with a run;
+* :mod:`~tractor_ride.comfort.labels` - the label and unit a reader sees of every metric key
+  (:data:`METRICS`, :func:`metric_label`), for the tables of the report and the command line.
 """
 
 from . import spectra  # noqa: F401
 from .exposure import (AXIS_FACTORS, COMFORT_BANDS, EAV_A8, EAV_VDV, ELV_A8, ELV_VDV,
                        comfort_band, daily_exposure_a8, exposure_limits, vdv_exposure,
                        vector_sum)
-from .metrics import (METRIC_UNITS, BasicMethodCheck, basic_method_check, crest_factor, evdv,
+from .labels import METRIC_UNITS, METRICS, MetricLabel, metric_label
+from .metrics import (BasicMethodCheck, basic_method_check, crest_factor, evdv,
                       mtvv, ride_summary, rms, running_rms, seat, vdv, weighted_rms)
 from .three_axis import AXIS_WEIGHTINGS, SeatExposure, seat_exposure
 from .weighting import (WEIGHTINGS, default_pad, impulse_decay_time, weight,
@@ -30,5 +33,5 @@ __all__ = [
     "basic_method_check", "AXIS_FACTORS", "vector_sum", "daily_exposure_a8", "vdv_exposure",
     "exposure_limits", "EAV_A8", "ELV_A8", "EAV_VDV", "ELV_VDV", "COMFORT_BANDS",
     "comfort_band", "seat", "ride_summary", "METRIC_UNITS", "AXIS_WEIGHTINGS", "SeatExposure",
-    "seat_exposure",
+    "seat_exposure", "METRICS", "MetricLabel", "metric_label",
 ]

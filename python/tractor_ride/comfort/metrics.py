@@ -16,19 +16,12 @@ import numpy as np
 
 from ..errors import ParameterError
 from ._signal import _as_signal, _check_positive
+from .labels import METRIC_UNITS  # noqa: F401 (the units by key, here since they were)
 from .weighting import weight
 
 __all__ = ["rms", "weighted_rms", "running_rms", "mtvv", "vdv", "crest_factor", "evdv",
            "BasicMethodCheck", "basic_method_check", "seat", "ride_summary", "METRIC_UNITS"]
 
-#: SI unit of each metric of :func:`ride_summary` (for table headers).
-METRIC_UNITS = {
-    "seat_acc_z_rms": "m/s^2", "chassis_acc_x_rms": "m/s^2", "chassis_acc_z_rms": "m/s^2",
-    "chassis_acc_pitch_rms": "rad/s^2", "front_tyre_dynamic_load_rms": "N",
-    "rear_tyre_dynamic_load_rms": "N", "seat": "-", "seat_wk_rms": "m/s^2",
-    "seat_vdv": "m/s^1.75", "seat_mtvv": "m/s^2", "seat_crest_factor": "-",
-    "strut_deflection_rms": "m", "cabin_acc_z_rms": "m/s^2", "implement_acc_z_rms": "m/s^2",
-}
 
 
 def _weighted(signal, fs, name):

@@ -62,8 +62,10 @@ def positive(value, dimension: str, name: str) -> float:
         raise ParameterError(f"{name} is required [{SI_UNIT[dimension]}]")
     v = to_si(value, dimension, name)
     if not (math.isfinite(v) and v > 0):
-        raise ParameterError(
-            f"{name} = {value!r} {SI_UNIT[dimension]}: must be a finite positive number")
+        # text carries its own unit ("0 kg"); a bare number is in the SI unit
+        shown = repr(value) if isinstance(value, str) else f"{value!r} {SI_UNIT[dimension]}"
+        raise ParameterError(f"{name} = {shown}: must be a finite positive number "
+                             f"[{SI_UNIT[dimension]}]")
     return v
 
 

@@ -13,7 +13,7 @@ def _esc(x) -> str:
 
 
 def _inline_md(text: str) -> str:
-    text = _esc(text)
+    text = _esc(re.sub(r"<!--.*?-->", "", text))
     text = re.sub(r"`([^`]+)`", r"<code>\1</code>", text)
     text = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", text)
     text = re.sub(r"(?<![\w*])\*([^*\s][^*]*)\*(?![\w*])", r"<i>\1</i>", text)
@@ -32,7 +32,8 @@ def markdown_to_html(md: str) -> str:
     Returns
     -------
     str
-        HTML; all text is escaped, nothing is executed or fetched.
+        HTML; all text is escaped, nothing is executed or fetched; HTML comments are left out
+        and each table sits in a box that scrolls it sideways when it is wider than the page.
     """
     out, para, lines = [], [], md.splitlines()
 
@@ -53,6 +54,15 @@ def markdown_to_html(md: str) -> str:
             out.append(f"<pre>{_esc(chr(10).join(lines[i + 1:j]))}</pre>")
             i = j + 1
             continue
+        if s.startswith("<!--"):
+            # an HTML comment (the generated blocks' BEGIN/END markers) is for the document's
+            # editors, not its readers: left out, to its closing -->
+            flush()
+            j = i
+            while j < len(lines) and "-->" not in lines[j]:
+                j += 1
+            i = j + 1
+            continue
         m = re.match(r"^(#{1,6})\s+(.*)$", s)
         if m:
             flush()
@@ -71,7 +81,8 @@ def markdown_to_html(md: str) -> str:
                 head = "".join(f"<th class='l'>{_inline_md(c)}</th>" for c in body[0])
                 rows = "".join("<tr>" + "".join(f"<td class='l'>{_inline_md(c)}</td>"
                                                 for c in r) + "</tr>" for r in body[1:])
-                out.append(f"<table><thead><tr>{head}</tr></thead><tbody>{rows}</tbody></table>")
+                out.append(f"<div class='wide'><table><thead><tr>{head}</tr></thead>"
+                           f"<tbody>{rows}</tbody></table></div>")
             continue
         elif re.match(r"^([*+-]|\d+\.)\s+", s):
             flush()

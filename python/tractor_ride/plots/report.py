@@ -26,9 +26,9 @@ __all__ = ["Report", "build_report", "markdown_to_html", "validation_summary", "
 
 from .markdown import _esc, markdown_to_html  # noqa: E402
 from .report_sections import _spatial_section, ledger_section, three_axis_tables  # noqa: E402,F401
-from .report_tables import (_METRIC_LABELS, _fmt, _valve9_text, column_label,  # noqa: E402
-                            exposure_table, flatten_inputs, labelled, loads_table, solver_table,
-                            strut_table)
+from .report_tables import (_fmt, _valve9_text, column_label,  # noqa: E402
+                            exposure_table, flatten_inputs, further_metrics, labelled,
+                            loads_table, solver_table, strut_table)
 from .report_tables import _INTERNAL_LABEL, _settings_of  # noqa: E402,F401
 
 _CSS = """
@@ -58,8 +58,9 @@ nav a{margin-right:14px}
 
 
 def _table_html(df, caption=None, index=True, row_class=None, digits: int = 4) -> str:
-    """A pandas DataFrame as an HTML table (numbers to ``digits`` significant digits)."""
-    cols = list(df.columns)
+    """A pandas DataFrame as an HTML table (numbers to ``digits`` significant digits); a column
+    with no value in any row (NaN, None or empty text) is left out."""
+    cols = [c for c in df.columns if any(_fmt(v, digits) != "" for v in df[c])]
     head = f"<th class='l'>{_esc(df.index.name or '')}</th>" if index else ""
     head += "".join(f"<th>{_esc(c)}</th>" for c in cols)
     rows = []
@@ -299,6 +300,7 @@ def build_report(path, *, params, cases=None, road=None, modes=None, sweeps=None
     """
     from .. import plots
     from .._version import __version__
+    from ..comfort import metric_label
     from ..errors import ParameterError
 
     if not (isinstance(daily_exposure, (int, float)) and 0 < daily_exposure <= 24 * 3600):
@@ -332,11 +334,12 @@ def build_report(path, *, params, cases=None, road=None, modes=None, sweeps=None
             rep.table(labelled(paper.reindex(cases.table.index)[t2]),
                       caption="The paper's Table 2")
             comparison = cases.comparison()
-            rep.table(comparison.rename(columns=lambda c: f"{_METRIC_LABELS.get(c, c)} [-]"),
+            rep.table(comparison.rename(columns=lambda c: f"{metric_label(c, unit=False)} [-]"),
                       caption="Relative difference (model - paper) / paper")
-        rest = [c for c in cases.table.columns if c not in t2 and c not in ("error",)]
-        if rest:
-            rep.table(labelled(cases.table[rest]), caption="Further metrics and run status")
+        further = further_metrics(cases.table, exclude=t2)
+        if further is not None:
+            rep.table(further, caption="Further metrics and run status (a row per quantity, "
+                                       "a column per case)")
         failed = cases.table[cases.table["status"] != "ok"]
         for case, row in failed.iterrows():
             rep.text(f"**Case {case} failed:** {row['error']}")

@@ -10,7 +10,7 @@ import re
 import numpy as np
 
 __all__ = ["column_label", "exposure_table", "loads_table", "strut_table", "solver_table",
-           "flatten_inputs"]
+           "flatten_inputs", "further_metrics"]
 
 
 def _fmt(v, digits: int = 4) -> str:
@@ -25,16 +25,6 @@ def _fmt(v, digits: int = 4) -> str:
     return "" if v is None else str(v)
 
 
-#: Readable names of the metric columns, with their units (for table headers).
-_METRIC_LABELS = {
-    "seat_acc_z_rms": "seat z RMS", "chassis_acc_x_rms": "chassis x RMS",
-    "chassis_acc_z_rms": "chassis z RMS", "chassis_acc_pitch_rms": "chassis pitch RMS",
-    "front_tyre_dynamic_load_rms": "front tyre dyn. load RMS",
-    "rear_tyre_dynamic_load_rms": "rear tyre dyn. load RMS", "seat": "SEAT",
-    "seat_wk_rms": "seat a_w (Wk)", "seat_vdv": "seat VDV", "seat_mtvv": "seat MTVV",
-    "seat_crest_factor": "seat crest factor", "strut_deflection_rms": "strut deflection RMS",
-    "cabin_acc_z_rms": "cabin z RMS", "implement_acc_z_rms": "implement z RMS",
-}
 _OTHER_UNITS = {"speed": "m/s", "valve9_diameter": "m", "seconds": "s", "generation": "-"}
 _INTERNAL_LABEL = re.compile(r"\s*\((?:see\s+)?issues?\s+\d+(?:\s*(?:,|and)\s*\d+)*\)", re.I)
 
@@ -42,16 +32,16 @@ _INTERNAL_LABEL = re.compile(r"\s*\((?:see\s+)?issues?\s+\d+(?:\s*(?:,|and)\s*\d
 def column_label(name: str) -> str:
     """A table header with its unit: ``"seat z RMS [m/s^2]"``, ``"strut.orifice_a_area [m^2]"``.
 
-    Metrics take their unit from :data:`tractor_ride.comfort.METRIC_UNITS`, parameters from the
-    schema, linked study names from their dimension; text columns (status, case) stay as they
-    are.
+    Metrics take their label and unit from :data:`tractor_ride.comfort.METRICS`, parameters
+    from the schema, linked study names from their dimension; text columns (status, case) stay
+    as they are.
     """
-    from ..comfort import METRIC_UNITS
+    from ..comfort import METRICS, metric_label
     from ..params import SCHEMA
 
     name = str(name)
-    if name in METRIC_UNITS:
-        return f"{_METRIC_LABELS.get(name, name)} [{METRIC_UNITS[name]}]"
+    if name in METRICS:
+        return metric_label(name)
     if name in _OTHER_UNITS:
         return f"{'run time' if name == 'seconds' else name} [{_OTHER_UNITS[name]}]"
     if name in SCHEMA:
@@ -71,6 +61,22 @@ def column_label(name: str) -> str:
 
 def labelled(df):
     return df.rename(columns={c: column_label(c) for c in df.columns})
+
+
+def further_metrics(table, exclude=()):
+    """The metrics of a cases table beyond ``exclude`` and the run status, a row per quantity
+    (its label and unit) and a column per case; rows with no value in any case (the spatial
+    metrics of planar runs) are left out. None when nothing is left."""
+    import pandas as pd
+
+    cols = [c for c in table.columns if c not in exclude and c != "error"]
+    keep = [c for c in cols if table[c].map(lambda v: _fmt(v) != "").any()]
+    if not keep:
+        return None
+    out = table[keep].T.astype(object)
+    out.index = pd.Index([column_label(c) for c in keep], name="quantity")
+    out.columns = [f"case {c}" for c in table.index]
+    return out
 
 
 def _settings_of(table) -> str:
