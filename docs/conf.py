@@ -86,6 +86,8 @@ html_theme_options = {
 }
 html_sidebars = {"**": ["sidebar-nav-bs"], "index": [], "getting_started": []}
 html_show_sourcelink = False
+html_static_path = ["_static"]
+html_css_files = ["tractor_ride.css"]  # a wider column on wide screens; tables scroll in it
 
 
 # --- constants ----------------------------------------------------------------------------

@@ -11,7 +11,9 @@ Run it as ``python examples/load_track.py [OUT_DIR]``; it writes the two sample 
 that the example needs no data; with your own file, skip the first step.
 """
 
+import contextlib
 import sys
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -48,7 +50,7 @@ lines += [f"{xi:.2f}, {zl * 1e3:.2f}, {zr * 1e3:.2f}"
 lines = ["# a single profile on a fixed spacing", "# spacing = 50 mm", "height [cm]"]
 lines += [f"{z * 100:.3f}" for z in left.elevation]
 (out / "my_profile.csv").write_text("\n".join(lines) + "\n", encoding="utf-8")
-print((out / "my_track.csv").read_text().splitlines()[:4])
+print("\n".join((out / "my_track.csv").read_text().splitlines()[:4] + ["..."]))
 
 # %%
 # Reading
@@ -94,9 +96,10 @@ for text in ("distance, left, right\n0, 0, 0\n",
              "distance [m], left [mm], right [mm]\n0.0, 1, 2\n0.1, 1, 2\n0.1, 2, 3\n0.2, 1, 1\n"):
     bad.write_text(text, encoding="utf-8")
     try:
-        tr.road.load_track(bad)
-    except tr.RoadError as exc:
-        print(f"RoadError: {exc}")
+        with contextlib.chdir(out):  # the file as you would name it, from its folder
+            tr.road.load_track("bad_track.csv")
+    except tr.RoadError as exc:  # one line; wrapped here to fit the page
+        print(textwrap.fill(f"RoadError: {exc}", 96, subsequent_indent="    "))
 bad.unlink()
 
 # %%
@@ -111,7 +114,9 @@ bad.unlink()
 
 res = tr.simulate(None, track, speed=3.0, case="IV", valve9="closed", fs=200.0)
 print(res)
-print({k: round(v, 3) for k, v in res.comfort().items() if k.startswith("seat")})
+for key, value in res.comfort().items():
+    if key.startswith("seat"):
+        print(f"{tr.comfort.metric_label(key):28s} {value:.3f}")
 
 # %%
 # The planar model is driven by the mean strip. The spatial model (``model="spatial"``) puts
@@ -119,7 +124,8 @@ print({k: round(v, 3) for k, v in res.comfort().items() if k.startswith("seat")}
 # :ref:`sphx_glr_howto_spatial_two_tracks.py` for its three-axis exposure.
 
 both = tr.road.wheel_inputs(track, 3.0, 2.188, strip="both")
-print(f"front wheels: left and right inputs differ by {np.std(both.front_left - both.front_right) * 1e3:.1f} mm RMS")
+print(f"front wheels: left and right inputs differ by "
+      f"{np.std(both.front_left - both.front_right) * 1e3:.1f} mm RMS")
 spatial = tr.simulate(None, track, speed=3.0, case="IV", model="spatial", fs=200.0, duration=8.0)
 print(f"spatial run: seat lateral RMS {np.std(spatial.channels['seat_acc_y']):.3f} m/s^2")
 

@@ -10,7 +10,9 @@ Run it as ``python examples/own_tractor.py [OUT_DIR]``; it writes ``my_tractor.t
 The values of "my tractor" below are an illustration, not the data of a real machine.
 """
 
+import contextlib
 import sys
+import textwrap
 from pathlib import Path
 
 import pandas as pd
@@ -31,10 +33,10 @@ out.mkdir(parents=True, exist_ok=True)
 
 full = tr.dump_params()
 (out / "params_full.toml").write_text(full, encoding="utf-8")
-print("\n".join(full.splitlines()[:12]))
-print("...")
+print("\n".join(full.splitlines()[:10] + ["..."]))
 spec = tr.params.SCHEMA["seat.stiffness"]
-print(f"\n{spec.name}: {spec.default:g} {spec.unit} ({spec.source}): {spec.note}")
+print("\n" + textwrap.fill(f"{spec.name}: {spec.default:g} {spec.unit} ({spec.source}): "
+                           f"{spec.note}", 96, subsequent_indent="    "))
 
 # %%
 # Overrides in a TOML file
@@ -69,14 +71,18 @@ path = out / "my_tractor.toml"
 path.write_text(toml_text, encoding="utf-8")
 
 mine = tr.load_params(path)
-print(mine)
-print(pd.Series(mine.changed(), name="SI value").to_string())
+changed = mine.changed()
+print(f"{len(mine)} parameters, {len(changed)} changed from the defaults (SI values):")
+print(pd.DataFrame({"value": [f"{v:.6g}" for v in changed.values()],
+                    "unit": [tr.params.SCHEMA[k].unit for k in changed]},
+                   index=list(changed)).to_string())
 
 # %%
 # The same check from the command line, ``tractor-ride params --validate my_tractor.toml``,
 # lists what the file changes against the defaults:
 
-tractor_ride_command(["params", "--validate", str(path)])
+with contextlib.chdir(out):  # run from the file's folder, as you would
+    tractor_ride_command(["params", "--validate", "my_tractor.toml"])
 
 # %%
 # What a mistake looks like
@@ -95,8 +101,9 @@ mistakes = {
 for what, overrides in mistakes.items():
     try:
         tr.load_params(overrides)
-    except tr.ParameterError as exc:
-        print(f"{what}:\n  {type(exc).__name__}: {exc}")
+    except tr.ParameterError as exc:  # one line; wrapped here to fit the page
+        print(f"{what}:\n" + textwrap.fill(f"{type(exc).__name__}: {exc}", 96,
+                                            initial_indent="  ", subsequent_indent="    "))
 
 # %%
 # A set-up that loads but cannot stand still is refused when a model is built, before any
@@ -106,7 +113,7 @@ for what, overrides in mistakes.items():
 try:
     tr.build(mine.replace(**{"strut.accumulator_a_precharge": "12 MPa"}))
 except tr.TractorRideError as exc:
-    print(f"{type(exc).__name__}: {exc}")
+    print(textwrap.fill(f"{type(exc).__name__}: {exc}", 96, subsequent_indent="    "))
 
 # %%
 # In Python, :meth:`~tractor_ride.params.Params.replace` derives a copy with some values
@@ -123,8 +130,11 @@ print(softer == also)
 # then a short run of each over the built-in track (10 s at 200 Hz to keep the example quick;
 # drop ``duration`` and ``fs`` for the whole track at the default 500 Hz).
 
-modes = pd.concat({"CF700": tr.modes(tr.default_params()).to_dataframe(),
-                   "my tractor": tr.modes(mine).to_dataframe()}, axis=1)
+both = {"CF700": tr.modes(tr.default_params()).to_dataframe(),
+        "my tractor": tr.modes(mine).to_dataframe()}
+modes = pd.concat({name: m[["|lambda|/2pi [Hz]", "damping ratio", "dominant coordinate"]]
+                   for name, m in both.items()}, axis=1)
+modes.index = modes.index + 1
 print(modes.round(3).to_string())
 
 # %%
@@ -135,4 +145,4 @@ table = pd.DataFrame({label: tr.simulate(p, road, speed=2.0, case="IV", valve9="
                       for label, p in runs.items()})
 table["change [%]"] = 100 * (table["my tractor"] / table["CF700"] - 1)
 table.to_csv(out / "comparison.csv")
-print(table.round(4).to_string())
+print(table.rename(index=tr.comfort.metric_label).to_string(float_format=lambda v: f"{v:.4g}"))

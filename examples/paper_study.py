@@ -31,8 +31,10 @@ run = dict(duration=6.0, fs=200.0)
 # differ and the trends between the cases are what can be compared (:doc:`/validation`).
 
 cases = studies.cases(None, road, 2.0, **run)
-print(cases.table[list(studies.TABLE2_COLUMNS)].to_string(float_format=lambda v: f"{v:.4g}"))
-print(cases.paper[list(studies.TABLE2_COLUMNS)].to_string(float_format=lambda v: f"{v:.4g}"))
+t2 = list(studies.TABLE2_COLUMNS)
+for title, table in (("The model", cases.table), ("The paper's Table 2", cases.paper)):
+    shown = table[t2].T.rename(index=tr.comfort.metric_label, columns=lambda c: f"case {c}")
+    print(f"{title}:\n{shown.to_string(float_format=lambda v: f'{v:.4g}' if v < 1e4 else f'{v:.0f}')}\n")
 
 # %%
 # Figure 13 in small: the accumulator gas volume, valve 9 closed and open
@@ -56,4 +58,5 @@ fig.savefig(out / "figure13.png")
 path = build_report(out / "report.html", params=tr.default_params(), cases=cases, road=road,
                     modes=tr.modes(), sweeps={"figure13": sweep},
                     inputs={"speed [m/s]": 2.0, "road": road.name, "duration [s]": 6.0})
-print(f"report: {path}")
+print(f"report: {path.name}, {path.stat().st_size / 1e6:.1f} MB, in OUT_DIR with "
+      + ", ".join(sorted(f.name for f in out.iterdir() if f != path)))

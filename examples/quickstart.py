@@ -45,8 +45,8 @@ print(res)
 # loads are total minus static.
 
 print("seat acceleration [m/s^2], first samples:", res.channels["seat_acc_z"][:4])
-print("units:", {k: res.meta["units"][k] for k in ("seat_acc_z", "chassis_acc_pitch",
-                                                   "front_tyre_dynamic_load", "strut_deflection")})
+print("units:", ", ".join(f"{k} {res.meta['units'][k]}" for k in (
+    "seat_acc_z", "chassis_acc_pitch", "front_tyre_dynamic_load", "strut_deflection")))
 s = res.meta["solver"]
 print(f"solver: {s['method']}, rtol {s['rtol']:g}, {s['n_steps']} steps, "
       f"{s['wall_time'] * 1e3:.0f} ms")
@@ -65,9 +65,13 @@ print(f"solver: {s['method']}, rtol {s['rtol']:g}, {s['n_steps']} steps, "
 #   **Wk** (vertical, seated person);
 # * ``seat``: **SEAT**, the Wk-weighted RMS on the seat over that on the cabin floor under it
 #   (eq. 33); above 1 the seat amplifies the floor vibration, below 1 it isolates.
+#
+# Each key has a label and a unit for tables (:data:`tractor_ride.comfort.METRICS`), the
+# ones the report and the command line show:
 
 for name, value in res.comfort().items():
-    print(f"{name:30s} {value:10.4g}")
+    label, unit = tr.comfort.METRICS[name]
+    print(f"{name:28s} {value:10.4g} {unit:9s} {label}")
 
 # %%
 # The figures
@@ -85,4 +89,4 @@ fig11.savefig(out / "figure11.png")
 # Every channel as a table, for pandas or a spreadsheet:
 
 res.to_dataframe().to_csv(out / "response.csv")
-print(f"written to {out}")
+print("written to OUT_DIR:", ", ".join(sorted(f.name for f in out.iterdir())))
