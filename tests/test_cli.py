@@ -396,7 +396,7 @@ def test_bad_parameter_file_names_the_key(capsys, tmp_path):
     code, _, err = run(capsys, "params", "--validate", bad)
     assert_one_line_error(code, err, contains="accumulator_a_volum")
     bad.write_text('[strut]\naccumulator_a_volume = "-1 L"\n')
-    code, _, err = run(capsys, "simulate", "--params", bad, *SHORT)
+    code, _, err = run(capsys, "simulate", "--params", bad, *SHORT, "--out", tmp_path / "o")
     assert_one_line_error(code, err, contains="accumulator_a_volume")
 
 

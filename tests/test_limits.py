@@ -227,7 +227,8 @@ def test_sweep_axes_names_values_and_units_before_any_run(no_run, vary, message)
 
 def test_varying_valve9_as_a_parameter_beside_valve9_is_refused(no_run):
     with pytest.raises(ParameterError, match="sets valve 9"):
-        studies.sweep(None, ROAD, 2.0, vary={"strut.valve9_diameter": ["1 mm", "2 mm"]}, **SHORT)
+        studies.sweep(None, ROAD, 2.0, vary={"strut.valve9_diameter": ["1 mm", "2 mm"]},
+                      valve9=["closed", "open"], **SHORT)
 
 
 @pytest.mark.parametrize("kw,name", [

@@ -41,12 +41,14 @@ def test_import_and_help_load_no_heavy_layer():
     assert out.strip() == "[]", out
 
 
-def test_python_m_tractor_ride_is_the_command():
+def test_python_m_tractor_ride_is_the_command(tmp_path):
     r = subprocess.run([sys.executable, "-m", "tractor_ride", "--version"], capture_output=True,
                        text=True, timeout=60)
     assert r.returncode == 0 and r.stdout.strip() == f"tractor-ride {tr.__version__}"
+    # in a folder of its own: the command makes its output folder (out/simulate) first
     r = subprocess.run([sys.executable, "-m", "tractor_ride", "simulate", "--speed", "-3",
-                        "--road", "nowhere"], capture_output=True, text=True, timeout=60)
+                        "--road", "nowhere"], capture_output=True, text=True, timeout=60,
+                       cwd=tmp_path)
     assert r.returncode == 1 and "Traceback" not in r.stderr and "nowhere" in r.stderr
 
 

@@ -163,9 +163,13 @@ def test_pareto_mask_and_plot():
 
 def test_road_figures_keep_working():
     tk = tr.road.track("synthetic-100m")
-    assert plots.plot_profile(tk).get_xlabel() == "distance [m]"
+    ax = plots.plot_profile(tk)
+    assert ax.get_xlabel() == "distance [m]" and len(ax.lines) == 3  # the strips and their mean
+    _, ax2 = plt.subplots()
+    assert plots.plot_profile(tk.strip("left"), ax=ax2, unit="m") is ax2
     ax = plots.plot_profile_psd(tk)
     assert ax.get_xscale() == "log"
+    assert any("class" in t.get_text() for t in ax.get_legend().get_texts())
 
 
 def test_one_style_everywhere(runs):

@@ -376,18 +376,21 @@ def test_profile_properties():
         road.Profile([0.0, 1.0, 1.0], [0.0, 0.0, 0.0])
 
 
-def test_plots_return_axes():
-    import matplotlib.pyplot as plt
+def test_the_road_layer_does_not_import_plotting():
+    """Profiles are drawn by tr.plots.plot_profile and plot_profile_psd; the road layer knows
+    nothing of plotting (which reads the road's ISO 8608 classes back)."""
+    import subprocess
+    import sys
 
-    t = road.track("synthetic-100m")
-    ax = t.plot()
-    assert ax.get_xlabel() == "distance [m]" and len(ax.lines) == 3
-    fig, ax2 = plt.subplots()
-    assert t.strip("left").plot(ax=ax2, unit="m") is ax2
-    ax3 = t.plot_psd()
-    assert ax3.get_xscale() == "log" and any("class" in l.get_text()
-                                              for l in ax3.get_legend().get_texts())
-    plt.close("all")
+    code = ("import sys, tempfile, os\n"
+            "import tractor_ride.road as road\n"
+            "t = road.track('synthetic-35m')\n"
+            "t.psd(); road.estimate_iso8608(t)\n"
+            "t.to_csv(os.path.join(tempfile.mkdtemp(), 't.csv'))\n"
+            "print(sorted(m for m in sys.modules if m.startswith('tractor_ride.plots')))\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.strip() == "[]", r.stdout
 
 
 # ---------------------------------------------------------------------------------------------

@@ -34,7 +34,22 @@ class TractorRideError(Exception):
 
 
 class ParameterError(TractorRideError, ValueError):
-    """A parameter (or parameter file) is unknown, of the wrong unit, non-finite or out of range."""
+    """A parameter (or parameter file) is unknown, of the wrong unit, non-finite or out of range.
+
+    An unknown name read from a parameter set (``params["chassis.mas"]``) raises the subclass
+    :class:`UnknownParameterError`, which is a :class:`KeyError` too."""
+
+
+class UnknownParameterError(ParameterError, KeyError):
+    """A parameter name that is not in the schema; the message names close matches.
+
+    Also a :class:`KeyError`, so that a parameter set keeps the semantics of a mapping
+    (``"x" in params`` is False, ``params.get("x")`` is None) while the error a caller sees
+    is the project's, with a readable message (not the quoted key of a bare KeyError).
+    """
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
 
 
 class UnitError(ParameterError):

@@ -16,7 +16,8 @@ jobs               1 to 256                      chunks of runs in flight (:data
 =================  ============================  ==============================================
 
 Numbers are SI; text with a unit is accepted wherever a number is (``"7 km/h"``, ``"2 min"``,
-``"1 kHz"``; :mod:`tractor_ride.units`).
+``"1 kHz"``; :mod:`tractor_ride.units`), and so is a numpy scalar or a 0-d array
+(``np.float32(2)``, ``np.array(2.0)``; :func:`tractor_ride.units.scalar`).
 
 The memory budget
 -----------------
@@ -39,7 +40,7 @@ import os
 import re
 
 from .errors import BudgetError, ParameterError
-from .units import SI_UNIT, to_si
+from .units import SI_UNIT, scalar, to_si
 
 __all__ = ["SPEED_RANGE", "OUTPUT_BUDGET", "JOBS_MAX", "quantity", "speed", "duration", "rate",
            "jobs", "integer", "budget", "array_bytes", "check_budget", "format_bytes"]
@@ -59,7 +60,8 @@ def quantity(value, dimension: str, name: str, low: float = 0.0, high: float = m
     Parameters
     ----------
     value : float or str
-        A number in the SI unit of ``dimension`` or text such as ``"7 km/h"``.
+        A number in the SI unit of ``dimension`` or text such as ``"7 km/h"`` (a numpy scalar
+        or 0-d array is read as the value it holds).
     dimension : str
         Dimension of :data:`tractor_ride.units.DIMENSIONS`.
     name : str
@@ -76,6 +78,7 @@ def quantity(value, dimension: str, name: str, low: float = 0.0, high: float = m
         out-of-range value; the message names the input, the value and the range.
     """
     unit = SI_UNIT[dimension]
+    value = scalar(value)
     if value is None or isinstance(value, bool) or not isinstance(value, (numbers.Real, str)):
         raise ParameterError(f"{name} = {value!r}: expected a number [{unit}] or text with a "
                              f"unit such as '2 {unit}'")
@@ -110,7 +113,9 @@ def rate(value, name: str = "fs") -> float:
 
 
 def integer(value, name: str, low: int, high: int | None = None) -> int:
-    """An integer in ``[low, high]`` (an integral float such as 4.0 is accepted)."""
+    """An integer in ``[low, high]`` (an integral float such as 4.0, a numpy integer or a 0-d
+    integer array are accepted)."""
+    value = scalar(value)
     ok = isinstance(value, numbers.Integral) and not isinstance(value, bool)
     if not ok and isinstance(value, float) and math.isfinite(value) and value == int(value):
         value, ok = int(value), True

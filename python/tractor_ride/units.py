@@ -128,13 +128,38 @@ def parse_quantity(text: str, dimension: str, name: str = "value") -> float:
     )
 
 
+def scalar(value):
+    """A numpy scalar or a 0-d array as the Python scalar it holds; any other value unchanged.
+
+    ``np.float32(2.0)`` and ``np.array(2.0)`` -> ``2.0``, ``np.array("3 mm")`` -> ``"3 mm"``,
+    ``np.bool_(True)`` -> ``True`` (which the number checks then refuse, as they refuse
+    ``True``). Every input that takes a number reads it through this function, so that a
+    value taken out of an array is accepted wherever the number itself is.
+
+    Parameters
+    ----------
+    value : object
+        Any value.
+
+    Returns
+    -------
+    object
+        ``value.item()`` for a numpy scalar or a 0-d array, else ``value``.
+    """
+    if getattr(value, "shape", None) == () and hasattr(value, "item") and \
+            type(value).__module__ == "numpy":
+        return value.item()
+    return value
+
+
 def to_si(value: Number | str, dimension: str, name: str = "value") -> float:
     """Convert a bare number (already SI) or a text quantity to an SI float.
 
     Parameters
     ----------
     value : float or str
-        A number in the SI unit of ``dimension``, or text with a unit.
+        A number in the SI unit of ``dimension``, or text with a unit; a numpy scalar or a
+        0-d array is read as the value it holds (:func:`scalar`).
     dimension : str
         Dimension of the quantity (see :data:`DIMENSIONS`).
     name : str
@@ -145,6 +170,7 @@ def to_si(value: Number | str, dimension: str, name: str = "value") -> float:
     float
         SI value. Finiteness and range are not checked here.
     """
+    value = scalar(value)
     if isinstance(value, bool):
         raise UnitError(f"{name} = {value!r}: a boolean is not a {dimension} value")
     if isinstance(value, numbers.Real):

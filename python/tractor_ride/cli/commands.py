@@ -28,12 +28,15 @@ def _metrics_table(metrics: dict):
                         index=pd.Index(list(metrics), name="metric"))
 
 
-def _fail(what: str, failed: dict, where) -> int:
-    """Name each failure on stderr, then one error line; exit code 1."""
+def _fail(what: str, failed: dict, where, count: int | None = None) -> int:
+    """Name each failure on stderr, then one error line; exit code 1. ``count``: how many
+    failed in all, when ``failed`` names only the first of them."""
     for name, err in failed.items():
         _note(f"{what} {name} failed: {' '.join(str(err).split())}")
-    names = ", ".join(map(str, failed))
-    sys.stderr.write(f"tractor-ride: error: {len(failed)} {what}{'s' if len(failed) > 1 else ''} "
+    names = [str(k) for k in failed]
+    names = ("; " if any("," in k for k in names) else ", ").join(names)
+    n = len(failed) if count is None else count
+    sys.stderr.write(f"tractor-ride: error: {n} {what}{'s' if n > 1 else ''} "
                      f"failed ({names}); the results of the others are in {where}\n")
     return 1
 
@@ -296,8 +299,16 @@ def cmd_road(args) -> int:
         finally:
             bar.close()
     try:
-        summary = _road_summary(profile)
-        fitted = True
+        profile.psd()  # a road too short for a PSD has no class and no PSD figure: said first
+        spectrum = True
+    except RoadError as exc:
+        if args.action == "estimate":
+            raise
+        spectrum = False
+        _note(f"no PSD, so no ISO 8608 class or PSD figure: {' '.join(str(exc).split())}")
+    try:
+        summary = _road_summary(profile, fit=spectrum)
+        fitted = spectrum
     except RoadError as exc:
         if args.action == "estimate":
             raise
@@ -316,8 +327,9 @@ def cmd_road(args) -> int:
         _say(args, f"profile: {files[-1]} (use it with --road)")
     if args.figures and args.action != "estimate":
         files.append(_save_figure(args, plots.plot_profile(profile), out / f"{stem}.png"))
-        files.append(_save_figure(args, plots.plot_profile_psd(profile, fit=fitted),
-                                  out / f"{stem}_psd.png"))
+        if spectrum:
+            files.append(_save_figure(args, plots.plot_profile_psd(profile, fit=fitted),
+                                      out / f"{stem}_psd.png"))
     _manifest(args, out, stem, {"action": args.action, "source": args.source,
                                 "road": _road_input(profile)}, None, files)
     _say(args, f"results: {out}")

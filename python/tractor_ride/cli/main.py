@@ -33,6 +33,11 @@ from .study import cmd_demo, cmd_optimise, cmd_report, cmd_sweep  # noqa: F401
 from .common import CASES, PROG, _value  # noqa: F401
 
 
+def _case(text: str) -> str:
+    """A --case as its canonical name ('iv' -> 'IV'); argparse then checks the choices."""
+    return str(text).strip().upper()
+
+
 class _Parser(argparse.ArgumentParser):
     """ArgumentParser whose errors are one line: ``<prog>: error: <message>``, and which takes
     no abbreviations (``--case`` is not read as ``--cases``)."""
@@ -64,15 +69,18 @@ OPTIONS = {
     "speed": ("run options", ["--speed"], dict(
         metavar="SPEED", help="forward speed, 0.1 to 20 m/s; units allowed ('7 km/h'); "
                               "default 2 m/s")),
-    "case": ("run options", ["--case"], dict(choices=CASES, help="configuration of the paper's "
-                                                                 "section 5; default IV")),
+    "case": ("run options", ["--case"], dict(
+        type=_case, choices=CASES, help="configuration of the paper's section 5 (I, II, III, "
+                                        "IV; any letter case); default IV")),
     "model": ("run options", ["--model"], dict(
         choices=("planar", "spatial"), help="the assembly: the planar half model (default) or "
         "the spatial model (roll, four wheels on the two strips of a track, three-axis seat "
         "exposure; docs/model.md sections 12-15)")),
     "valve9": ("run options", ["--valve9"], dict(
         metavar="V", help="valve 9: closed, open (5 mm) or a diameter ('3 mm', or metres, "
-                          "0 to 50 mm); a sweep takes a list 'closed,open'")),
+                          "0 to 50 mm); a sweep takes a list 'closed,open' (a point each); "
+                          "default as in the parameters (closed in the CF700 set), closed "
+                          "for cases and report (Table 2)")),
     "duration": ("run options", ["--duration"], dict(
         metavar="TIME", help="simulated time ('30', '30 s', '1 min'); default until the rear "
                              "axle leaves the road")),
@@ -97,11 +105,16 @@ OPTIONS = {
     "retry": ("parallel options", ["--retry-failed"], dict(
         dest="retry_failed", action="store_true",
         help="recompute the failures stored in the study store (kept otherwise)")),
+    "replace": ("output options", ["--replace"], dict(
+        action="store_true", help="the --out folder holds one study: a different one there is "
+                                  "refused unless --replace, which deletes the stored runs "
+                                  "that are not points of this one")),
 }
 
 RUN = ("params", "road", "speed", "case", "model", "valve9", "duration", "fs")
 OUT = ("out", "format", "quiet", "figures")
 PARALLEL = ("cluster", "jobs", "retry")
+STUDY = OUT + ("replace",) + PARALLEL
 
 
 def _add_options(p, names):
@@ -137,9 +150,13 @@ def build_parser() -> argparse.ArgumentParser:
             tuple(o for o in RUN if o != "case") + OUT)
     p.add_argument("--cases", metavar="LIST", help="cases to run, e.g. I,IV; default all four")
     p = add("sweep", cmd_sweep, "parameter sweep (the paper's Figures 12-15 as presets)",
-            RUN + OUT + PARALLEL, description=(
-                "Parameter sweep, resumable: the runs are kept in <out>/sweep.sqlite, and "
-                "several sweeps on one store share its points. Examples:\n"
+            RUN + STUDY, description=(
+                "Parameter sweep, resumable: the runs are kept in <out>/sweep.sqlite; the same "
+                "sweep run again (or with points added) computes only what is missing. The "
+                "folder holds one sweep: a different one into the same --out is refused "
+                "(give another --out, or --replace). One point per value of --vary, valve 9 "
+                "as in the parameters unless --valve9 (a list 'closed,open' doubles the "
+                "points, as the presets do) or --vary valve9 gives it. Examples:\n"
                 "  tractor-ride sweep --preset figure13\n"
                 "  tractor-ride sweep --vary strut.accumulator_a_volume=0.3L,0.5L,0.7L "
                 "--valve9 closed,open\n"
@@ -152,7 +169,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mode", choices=("product", "list"), help="combine several --vary as a "
                    "grid (product, the default) or element by element (list)")
     p = add("optimise", cmd_optimise, "multi-objective optimisation of suspension parameters",
-            RUN + OUT + PARALLEL)
+            RUN + STUDY, description=(
+                "Multi-objective optimisation (NSGA-II) of suspension parameters, resumable: "
+                "the runs are kept in <out>/optimise.sqlite, and the same optimisation (inputs "
+                "and --seed) run again replays them. The folder holds one optimisation: a "
+                "different one into the same --out is refused (give another --out, or "
+                "--replace). Designs that cannot run are kept in optimise_history with their "
+                "error, named, and make the command exit with 1."))
     p.add_argument("--vary", action="append", metavar="NAME=LOW:HIGH",
                    help="design variable with bounds (units allowed) or NAME=A,B,... choices; "
                         "repeatable; default: orifice diameter, precharge, gas volume, valve 9")

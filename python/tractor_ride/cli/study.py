@@ -1,6 +1,8 @@
 """The study commands of ``tractor-ride``: ``sweep``, ``optimise``, ``report`` and ``demo`` (the
 others are in :mod:`tractor_ride.cli.commands`). A study keeps its runs in a store in its
-output folder, says how many were there and names the points that failed."""
+output folder, which holds that study alone (a different one is refused unless ``--replace``;
+:meth:`tractor_ride.studies.Store.hold`), says how many were there and names the points or
+evaluations that failed (exit code 1)."""
 
 from __future__ import annotations
 
@@ -15,8 +17,11 @@ __all__ = ["cmd_sweep", "cmd_optimise", "cmd_report", "cmd_demo"]
 
 
 def _parse_vary(items) -> dict:
+    """--vary NAME=V1,V2,... or NAME=START:STOP:N as the sweep takes it: the values as written
+    (numbers or text with units; the sweep turns them into SI), a range by
+    :func:`tractor_ride.studies.points.grid`."""
     from ..errors import ParameterError
-    from ..studies.points import si_value
+    from ..studies.points import grid
 
     vary = {}
     for item in items or ():
@@ -35,15 +40,7 @@ def _parse_vary(items) -> dict:
             except ValueError:
                 raise ParameterError(f"--vary {item!r}: N of START:STOP:N must be an "
                                      f"integer") from None
-            if not 1 <= n <= 100_000:
-                raise ParameterError(f"--vary {item!r}: N = {n} must be from 1 to 100000")
-            if name in ("case", "valve9"):
-                raise ParameterError(f"--vary {item!r}: {name} takes a list, not START:STOP:N")
-            from ..studies.points import check_name
-
-            check_name(name)
-            a, b = si_value(name, _value(a)), si_value(name, _value(b))
-            vary[name] = [a + (b - a) * i / max(n - 1, 1) for i in range(n)]
+            vary[name] = grid(name, _value(a), _value(b), n)
         else:
             vary[name] = [_valve9(v) if name == "valve9" else _value(v)
                           for v in values.split(",") if v.strip()]
@@ -100,8 +97,11 @@ def _failed_points(table, varied, limit=5) -> dict:
     bad = table[table["status"] != "ok"]
     cols = [c for c in (*varied, "speed", "case", "valve9") if c in table.columns]
     out = {}
+    def shown(v):
+        return f"{v:.4g}" if isinstance(v, float) else str(v)
+
     for _, row in bad.head(limit).iterrows():
-        out[", ".join(f"{c}={row[c]}" for c in cols)] = row["error"]
+        out[", ".join(f"{c}={shown(row[c])}" for c in cols)] = row["error"]
     if len(bad) > limit:
         out[f"and {len(bad) - limit} more"] = "see the 'error' column"
     return out
@@ -116,9 +116,9 @@ def cmd_sweep(args) -> int:
     params = _params(args) if args.params else None
     if args.preset:
         kw = dict(studies.preset(args.preset, params=params, road=road, model=_model(args)))
-    else:
+    else:  # valve 9 as in the parameters unless --valve9 or --vary valve9 gives it
         kw = {"params": params, "road": road or load_road("synthetic-100m"), "speed": 2.0,
-              "case": "IV", "valve9": ["closed", "open"]}
+              "case": "IV", "valve9": None}
         if _model(args) != "planar":
             kw["model"] = _model(args)
     vary = _parse_vary(args.vary)
@@ -154,7 +154,8 @@ def cmd_sweep(args) -> int:
         res = studies.sweep(kw.pop("params"), kw.pop("road"), kw.pop("speed"), store=str(store),
                             cluster=args.cluster, jobs=args.jobs, progress=bar,
                             fs=_value(args.fs) if args.fs is not None else 500.0,
-                            retry_failed=args.retry_failed, **kw)
+                            retry_failed=args.retry_failed, exclusive=True,
+                            replace=args.replace, **kw)
     finally:
         bar.close()
     table = res.table
@@ -168,7 +169,8 @@ def cmd_sweep(args) -> int:
     _say(args, f"results: {out} (store {store.name})")
     failed = len(table) - _ok_count(table)
     if failed:
-        return _fail("point", _failed_points(table, res.meta["varied"]), out / f"sweep.{fmt}")
+        return _fail("point", _failed_points(table, res.meta["varied"]), out / f"sweep.{fmt}",
+                     failed)
     return 0
 
 
@@ -251,17 +253,13 @@ def cmd_optimise(args) -> int:
             case=args.case or "IV", valve9=_valve9(args.valve9),
             store=str(store), cluster=args.cluster, jobs=args.jobs,
             progress=bar, duration=kw["duration"], fs=kw["fs"], retry_failed=args.retry_failed,
-            model=_model(args))
+            model=_model(args), exclusive=True, replace=args.replace)
     finally:
         bar.close()
     table = res.table
     _print_table(args, table[[c for c in (*res.variables, *res.objectives) if c in table]],
                  f"Pareto front: {len(table)} designs of {len(res.history)} evaluations",
                  index=False)
-    infeasible = int((res.history["status"] != "ok").sum()) if len(res.history) else 0
-    if infeasible:
-        _note(f"{infeasible} of {len(res.history)} evaluations could not run (infeasible "
-              f"designs, kept in optimise_history with their error)")
     files = [_write_table(table, out, "optimise_pareto", fmt, index=False),
              _write_table(res.history, out, "optimise_history", fmt, index=False), store]
     if args.figures and len(table):
@@ -270,11 +268,17 @@ def cmd_optimise(args) -> int:
               "fs": kw["fs"], "duration": kw["duration"]}
     _manifest(args, out, "optimise", inputs, params, files)
     _say(args, f"results: {out} (store {store.name})")
+    history = out / f"optimise_history.{fmt}"
     if not len(table):
         from ..errors import StudyError
 
         raise StudyError(f"optimise: no design of {len(res.history)} could run, so there is no "
-                         f"Pareto front (see {out / f'optimise_history.{fmt}'})")
+                         f"Pareto front (see {history})")
+    if len(res.failed):  # infeasible designs: named, exit 1 (the front of the others is written)
+        _note(f"{len(res.failed)} of {len(res.history)} evaluations could not run (infeasible "
+              f"designs, kept in {history.name} with their error)")
+        return _fail("evaluation", _failed_points(res.failed, res.variables), history,
+                     len(res.failed))
     return 0
 
 

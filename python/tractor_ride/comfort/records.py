@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import ParameterError, RecordError, UnitError
 from ..units import DIMENSIONS, SI_UNIT, parse_quantity
 from .metrics import weighted_rms
-from .spectra import _peak, _signal, psd
+from ._welch import _peak, _signal, psd
 
 if TYPE_CHECKING:
     import pandas as pd

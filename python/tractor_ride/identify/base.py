@@ -19,7 +19,7 @@ from scipy import optimize, signal
 from ..errors import ParameterError, RecordError
 from .checks import (check_same_length, check_signal, locator, positive, propagate,
                      sample_rate)
-from .fragments import stiffness_damping_params
+from .fragments import check_target, stiffness_damping_params
 from .records import as_record
 
 __all__ = ["base_excitation", "BaseExcitationResult", "eq31", "transmissibility"]
@@ -429,8 +429,10 @@ def base_excitation(base_acc, mass_acc=None, fs=None, mass=None, band=(4.0, 8.0)
         Records too short, non-finite, clipped, of mismatched lengths, not a sine where a
         stepped sine is expected, or with no excitation inside ``band``.
     ParameterError
-        A missing or non-positive mass or sampling rate, or a bad band.
+        A missing or non-positive mass or sampling rate, a bad band, or a target that is not
+        one of :data:`~tractor_ride.identify.fragments.TARGETS`.
     """
+    check_target(target)
     m = positive(mass, "mass", "mass")
     try:
         f1, f2 = (float(b) for b in band)

@@ -18,7 +18,7 @@ from scipy import optimize, signal
 from ..errors import ParameterError, RecordError
 from .checks import (check_clipping, check_signal, locator, positive, propagate,
                      sample_rate)
-from .fragments import stiffness_damping_params
+from .fragments import check_target, stiffness_damping_params
 from .records import as_record
 
 __all__ = ["drop_test", "DropTestResult", "SDOFEstimate", "DropCycles"]
@@ -333,11 +333,13 @@ def drop_test(acc, fs=None, mass=None, *, channel: str | None = None, start=None
         A record that is too short, non-finite, clipped, has no decaying oscillation or does
         not decay.
     ParameterError
-        A missing or non-positive mass or sampling rate.
+        A missing or non-positive mass or sampling rate, or a target that is not one of
+        :data:`~tractor_ride.identify.fragments.TARGETS` (checked before the record is read).
     """
     if not isinstance(method, str) or method not in METHODS:
         raise ParameterError(f"method = {method!r}: allowed {', '.join(map(repr, METHODS))}")
     method = METHODS[method]
+    check_target(target)
     m = positive(mass, "mass", "mass")
     rec = as_record(acc)
     if rec is not None:

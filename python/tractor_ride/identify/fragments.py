@@ -12,7 +12,7 @@ from typing import Mapping
 
 from ..errors import ParameterError
 
-__all__ = ["TARGETS", "TYRE_TARGETS", "params_toml"]
+__all__ = ["TARGETS", "TYRE_TARGETS", "params_toml", "check_target"]
 
 #: Identification targets -> (TOML section, stiffness key, damping key) of the parameter set.
 TARGETS: dict[str, tuple[str, str, str]] = {
@@ -25,6 +25,34 @@ TARGETS: dict[str, tuple[str, str, str]] = {
 
 #: Longitudinal tyre targets -> TOML section.
 TYRE_TARGETS = ("tyre_front", "tyre_rear")
+
+
+def check_target(target, longitudinal: bool = False):
+    """A target given to an identification, checked before the record is read or fitted.
+
+    Parameters
+    ----------
+    target : str or None
+        None (no default target), one of :data:`TARGETS` or, for the longitudinal tyre test,
+        of :data:`TYRE_TARGETS`.
+    longitudinal : bool
+        Whether the test is the longitudinal tyre test.
+
+    Returns
+    -------
+    str or None
+
+    Raises
+    ------
+    ParameterError
+        For any other target, naming the allowed ones.
+    """
+    allowed = TYRE_TARGETS if longitudinal else tuple(TARGETS)
+    if target is None or (isinstance(target, str) and target in allowed):
+        return target
+    what = "the longitudinal tyre parameters belong to one of" if longitudinal else \
+        "not a known target; allowed"
+    raise ParameterError(f"target {target!r}: {what} {', '.join(map(repr, allowed))}")
 
 
 

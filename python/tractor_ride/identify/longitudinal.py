@@ -14,7 +14,7 @@ from scipy import optimize, signal
 
 from ..errors import ParameterError, RecordError
 from .checks import check_same_length, check_signal, locator, positive
-from .fragments import TYRE_TARGETS, _nest
+from .fragments import TYRE_TARGETS, _nest, check_target
 from .records import as_record
 
 __all__ = ["longitudinal_tyre", "LongitudinalTyreResult", "relaxation_response"]
@@ -211,8 +211,10 @@ def longitudinal_tyre(time, slip=None, force=None, speed=None, *, channels=None,
         Records too short, non-finite, clipped, of mismatched lengths, with a slip that does
         not vary, or a relaxation too fast or too slow to resolve in the record.
     ParameterError
-        A missing or non-positive speed.
+        A missing or non-positive speed, or a target that is neither ``"tyre_front"`` nor
+        ``"tyre_rear"`` (checked before the record is read).
     """
+    check_target(target, longitudinal=True)
     v = positive(speed, "velocity", "speed")
     rec = as_record(time)
     if rec is not None:

@@ -39,7 +39,7 @@ from .channels import (METRIC_CHANNELS, SPATIAL_METRIC_CHANNELS, UNITS,  # noqa:
 from .configuration import (CASES, CHANNELS, MODELS, SPATIAL_CHANNELS,  # noqa: F401
                             SPATIAL_STATE_NAMES, SPATIAL_SWITCHES, STATE_NAMES,
                             VALVE9_MAX_DIAMETER, VALVE9_PRESETS, _model_kind, _params,
-                            switches_for, valve9_area)
+                            case_name, switches_for, valve9_area)
 from .options import SolverOptions, _check_solver  # noqa: F401
 from .run import _check_road, _check_size, _road_inputs, simulate, simulate_many  # noqa: F401
 

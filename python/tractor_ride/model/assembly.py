@@ -13,6 +13,7 @@ import numpy as np
 from .. import _core, limits
 from ..errors import EquilibriumError, ModelError
 from ..params import Params
+from ..units import scalar
 from .configuration import (CHANNELS, SPATIAL_CHANNELS, SPATIAL_STATE_NAMES, STATE_NAMES,
                             _model_kind, _params, switches_for, valve9_area)
 
@@ -110,6 +111,7 @@ def _initial_state(model: Assembled, offsets) -> np.ndarray | None:
     names = model.state_names
     y = np.array(model.core.initial_state(), dtype=float)
     for name, value in dict(offsets).items():
+        value = scalar(value)
         if name not in names:
             raise ModelError(f"initial_state: unknown state {name!r}; allowed {', '.join(names)}")
         v = float(value) if isinstance(value, (int, float, np.number)) and not isinstance(value, bool) \

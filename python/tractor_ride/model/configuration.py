@@ -11,12 +11,11 @@ import math
 import os
 from typing import Mapping
 
-import numpy as np
 
 from .. import _core
 from ..errors import ModelError, ParameterError, UnitError
 from ..params import Params, default_params, load_params
-from ..units import to_si
+from ..units import scalar, to_si
 
 
 CHANNELS: tuple[str, ...] = tuple(_core.CHANNELS)
@@ -56,13 +55,40 @@ def _model_kind(model) -> str:
     return key
 
 
+def case_name(case) -> str:
+    """The canonical name of a case: ``"iv"``, ``" IV "`` -> ``"IV"``; None -> ``"IV"``.
+
+    Parameters
+    ----------
+    case : {"I", "II", "III", "IV"} or None
+        A case of the paper's section 5, in any letter case; None is case IV.
+
+    Returns
+    -------
+    str
+        ``"I"``, ``"II"``, ``"III"`` or ``"IV"``: the name every result, table and store key
+        records.
+
+    Raises
+    ------
+    ModelError
+        For anything else, naming the value and the cases allowed.
+    """
+    case = scalar(case)
+    key = "IV" if case is None else (case.strip().upper() if isinstance(case, str) else None)
+    if key not in CASES:
+        raise ModelError(f"case = {case!r}: allowed 'I', 'II', 'III', 'IV' (any letter case)")
+    return key
+
+
 def switches_for(case: str | None = "IV", *, model: str = "planar", **overrides: bool) -> dict[str, bool]:
     """The switches of a case, with single switches overridden.
 
     Parameters
     ----------
     case : {"I", "II", "III", "IV"} or None
-        Case of the paper's section 5; None starts from case IV.
+        Case of the paper's section 5, in any letter case (:func:`case_name`); None starts from
+        case IV.
     model : {"planar", "spatial"}
         The assembly; the spatial model has two more switches (below).
     **overrides : bool
@@ -75,10 +101,7 @@ def switches_for(case: str | None = "IV", *, model: str = "planar", **overrides:
         other's rod chamber, a roll-stiffening link; default False).
     """
     kind = _model_kind(model)
-    key = "IV" if case is None else str(case).upper()
-    if key not in CASES:
-        raise ModelError(f"case = {case!r}: allowed 'I', 'II', 'III', 'IV'")
-    sw = dict(CASES[key])
+    sw = dict(CASES[case_name(case)])
     sw.update({k: True for k in _LOSS_SWITCHES})
     if kind == "spatial":
         sw.update(SPATIAL_SWITCHES)
@@ -87,7 +110,8 @@ def switches_for(case: str | None = "IV", *, model: str = "planar", **overrides:
             extra = (f" ({', '.join(SPATIAL_SWITCHES)} need model='spatial')"
                      if k in SPATIAL_SWITCHES else "")
             raise ModelError(f"unknown switch {k!r}; allowed {', '.join(sw)}{extra}")
-        if not isinstance(v, (bool, np.bool_)):
+        v = scalar(v)
+        if not isinstance(v, bool):
             raise ModelError(f"switch {k} = {v!r}: must be True or False")
         sw[k] = bool(v)
     return sw
@@ -100,8 +124,9 @@ def valve9_area(valve9) -> float | None:
     ----------
     valve9 : {"closed", "open"}, float, str or None
         ``"closed"`` (0), ``"open"`` (5 mm, section 5), a diameter [m] in [0, 0.05], text with a
-        length unit (a diameter, ``"3 mm"``) or an area unit (``"7 mm^2"``); None: keep the
-        parameters' ``strut.valve9_area`` (returns None).
+        length unit (a diameter, ``"3 mm"``) or an area unit (``"7 mm^2"``); a numpy scalar or
+        0-d array of one of them; None: keep the parameters' ``strut.valve9_area`` (returns
+        None).
 
     Raises
     ------
@@ -109,6 +134,7 @@ def valve9_area(valve9) -> float | None:
         For a negative, non-finite or too large opening, a unit that is neither a length nor an
         area, or a value of another type; naming the value and what is allowed.
     """
+    valve9 = scalar(valve9)
     if valve9 is None:
         return None
     a_max = math.pi * VALVE9_MAX_DIAMETER ** 2 / 4.0
@@ -124,7 +150,7 @@ def valve9_area(valve9) -> float | None:
             raise ParameterError(f"valve9 = {valve9!r} ({area:g} m^2): {_VALVE9_ALLOWED} "
                                  f"(an area up to {a_max:.4g} m^2)")
         return area
-    if isinstance(valve9, bool) or not isinstance(valve9, (int, float, np.integer, np.floating)):
+    if isinstance(valve9, bool) or not isinstance(valve9, (int, float)):
         raise ParameterError(f"valve9 = {valve9!r}: {_VALVE9_ALLOWED}")
     d = float(valve9)
     if not (math.isfinite(d) and 0 <= d <= VALVE9_MAX_DIAMETER):

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 
 from ..errors import ParameterError
+from ..units import scalar
 
 
 @dataclass(frozen=True)
@@ -62,6 +63,9 @@ class SolverOptions:
     axle_tol_factor: float | None = None
 
     def __post_init__(self):
+        for name in ("rtol", "atol", "h", "h_max", "max_steps", "axle_tol_factor"):
+            v = scalar(getattr(self, name))  # a numpy scalar or 0-d array: the number it holds
+            object.__setattr__(self, name, v)
         if self.method not in ("auto", "dopri5", "ark4", "rk4"):
             raise ParameterError(f"solver method = {self.method!r}: allowed 'auto', 'dopri5', 'ark4', 'rk4'")
         for name in ("rtol", "atol"):

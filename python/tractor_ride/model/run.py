@@ -16,19 +16,24 @@ from ..params import Params
 from ..provenance import package_version, road_info, utc_now
 from ..response import Response
 from ..road import Profile, WheelInputs, wheel_inputs
+from ..road.tracks import named_road
 from ..road.wheels import LEAD_IN, LEAD_OUT, MAX_INPUT_STEP
 from .assembly import Assembled, _initial_state, build
 from .channels import UNITS, _channels_for, _columns, _selection
-from .configuration import _model_kind, _params, switches_for, valve9_area
+from .configuration import _model_kind, _params, case_name, switches_for, valve9_area
 from .options import SolverOptions, _check_solver
 
 
 def _check_road(road):
+    """The road of a run: a Profile, Track or wheel inputs, or a built-in track's name (read
+    here: ``"synthetic-100m"``)."""
+    road = named_road(road)
     if road is None:
-        raise ModelError("road is required: a tractor_ride.Profile or WheelInputs "
-                         "(e.g. tr.road.track('synthetic-100m'))")
+        raise ModelError("road is required: a tractor_ride.Profile or WheelInputs, or the "
+                         "name of a built-in track (e.g. 'synthetic-100m')")
     if not (isinstance(road, (Profile, WheelInputs)) or hasattr(road, "front_left")):
-        raise ModelError(f"road = {type(road).__name__}: expected a tractor_ride.Profile or WheelInputs")
+        raise ModelError(f"road = {type(road).__name__}: expected a tractor_ride.Profile or "
+                         f"WheelInputs, or the name of a built-in track")
     return road
 
 
@@ -156,14 +161,16 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     ----------
     params : Params, mapping, path or None
         Parameters (default CF700 set).
-    road : Profile, Track or WheelInputs
-        Road profile (elevation [m] against distance [m]), a two-strip track or ready wheel
-        inputs. The planar model runs on the mean of a track's strips; the spatial model on
-        each strip under its own wheels (a one-strip profile under both sides).
+    road : Profile, Track, WheelInputs or str
+        Road profile (elevation [m] against distance [m]), a two-strip track, ready wheel
+        inputs, or the name of a built-in track (``"synthetic-100m"``, :data:`tractor_ride.road.TRACKS`).
+        The planar model runs on the mean of a track's strips; the spatial model on each strip
+        under its own wheels (a one-strip profile under both sides).
     speed : float or str
         Forward speed [m/s], within :data:`tractor_ride.limits.SPEED_RANGE` (0.1 to 20 m/s).
     case : {"I", "II", "III", "IV"}
-        Configuration (section 5); single switches may be overridden by keyword.
+        Configuration (section 5), in any letter case (recorded as ``"IV"``); single switches
+        may be overridden by keyword.
     valve9 : {"closed", "open"}, float or str, optional
         Valve-9 opening (preset, diameter [m] in [0, 0.05], or text: "3 mm" a diameter,
         "7 mm^2" an area); None keeps ``strut.valve9_area`` of the parameters.
@@ -214,6 +221,7 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     duration = limits.duration(duration)
     valve9_area(valve9)
     sw = switches_for(case, model=kind, **switches)
+    case = case_name(case)  # recorded as "IV" however it was written
     sel = _selection(channels, sw, kind)
     if not isinstance(states, (bool, np.bool_)):
         raise ModelError(f"states = {states!r}: must be True or False")
@@ -275,6 +283,7 @@ def simulate_many(params_list: Sequence, road, speed: float = 2.0, *, case="IV",
     valve9_area(valve9)
     kind = _model_kind(model)
     sw = switches_for(case, model=kind, **switches)
+    case = case_name(case)  # recorded as "IV" however it was written
     sel = _selection(channels, sw, kind)  # one case for all: the same channels
     road = _check_road(road)
     out: list = [None] * len(params_list)

@@ -9,8 +9,8 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any, Iterator, Mapping
 
-from ..errors import ParameterError
-from ..units import to_si
+from ..errors import ParameterError, UnknownParameterError
+from ..units import scalar, to_si
 from .cf700 import SCHEMA
 from .spec import Spec
 
@@ -35,6 +35,7 @@ MANIFEST_TABLE = "manifest"
 
 
 def _check(spec: Spec, raw: Any) -> float | str:
+    raw = scalar(raw)
     if spec.choices:
         if isinstance(raw, str) and raw.strip() in spec.choices:
             return raw.strip()
@@ -56,7 +57,11 @@ class Params(Mapping[str, Any]):
     ``reading.*`` parameters the reading's name (a str, docs/model.md section 11).
 
     Build with :func:`default_params` / :func:`load_params`; derive a modified copy with
-    :meth:`replace`. Behaves as a read-only mapping; equal sets compare and hash equal.
+    :meth:`replace`. Behaves as a read-only mapping; equal sets compare and hash equal. An
+    unknown name (``params["chassis.mas"]``) raises
+    :class:`~tractor_ride.errors.UnknownParameterError` naming the close matches (a
+    :class:`~tractor_ride.errors.ParameterError` and a :class:`KeyError`, so ``"x" in params``
+    and ``params.get("x")`` work as for any mapping).
     """
 
     __slots__ = ("_values", "_hash")
@@ -65,7 +70,7 @@ class Params(Mapping[str, Any]):
         merged = {name: spec.default for name, spec in SCHEMA.items()}
         for key, raw in (values or {}).items():
             if key not in SCHEMA:
-                raise ParameterError(_unknown_key_message(key))
+                raise UnknownParameterError(_unknown_key_message(key))
             merged[key] = _check(SCHEMA[key], raw)
         _check_consistency(merged)
         object.__setattr__(self, "_values", MappingProxyType(merged))
@@ -77,8 +82,8 @@ class Params(Mapping[str, Any]):
     def __getitem__(self, key: str) -> Any:
         try:
             return self._values[key]
-        except KeyError:
-            raise KeyError(_unknown_key_message(key)) from None
+        except (KeyError, TypeError):  # TypeError: an unhashable key
+            raise UnknownParameterError(_unknown_key_message(key)) from None
 
     def __iter__(self) -> Iterator[str]:
         return iter(self._values)
@@ -132,10 +137,11 @@ class Params(Mapping[str, Any]):
         return out
 
 
-def _unknown_key_message(key: str) -> str:
+def _unknown_key_message(key) -> str:
     import difflib
 
-    close = difflib.get_close_matches(key, list(SCHEMA), n=3, cutoff=0.6)
+    close = difflib.get_close_matches(key, list(SCHEMA), n=3, cutoff=0.6) \
+        if isinstance(key, str) else []
     hint = f"; did you mean {', '.join(close)}?" if close else ""
     return f"unknown parameter {key!r}{hint} (see `tractor-ride params` for the full list)"
 
@@ -240,7 +246,8 @@ def load_params(source: str | Path | Mapping[str, Any] | None = None, base: Para
     values = base.to_dict()
     for key, raw in flat.items():
         if key not in SCHEMA:
-            raise ParameterError(f"{where}: {_unknown_key_message(key)}")
+            raise UnknownParameterError(f"{where}: {_unknown_key_message(key)}")
+        raw = scalar(raw)
         if not isinstance(raw, (int, float, str)) or isinstance(raw, bool):
             spec = SCHEMA[key]
             expected = spec.allowed() if spec.choices else f"a number [{spec.unit}] or text with a unit"

@@ -44,7 +44,7 @@ import numpy as np
 from ..errors import RoadError, UnitError
 from ..limits import array_bytes, check_budget
 from ..units import parse_quantity
-from .profile import Profile, Track
+from .profile import Profile, Track, write_table  # noqa: F401 (write_table: files' writer)
 
 __all__ = ["load_profile", "load_track", "load_file", "write_table"]
 
@@ -472,23 +472,3 @@ def load_track(path, *, dx=None, detrend=None, min_points: int = 4, min_length=N
         return track
     return Track.from_strips(left.distance, left.elevation, right.elevation, name=label,
                              meta={**meta, "resampled_dx": dx, "detrended": detrend})
-
-
-def write_table(path, profile: Profile, columns: dict, unit: str = "m") -> None:
-    """Write distance [m] and ``columns`` (name -> elevation [m]) in ``unit`` as CSV.
-
-    Values carry 17 significant digits, so a round trip in metres is exact.
-    """
-    factor = {"m": 1.0, "mm": 1e3}.get(unit)
-    if factor is None:
-        raise RoadError(f"unit = {unit!r}: expected 'm' or 'mm'")
-    header = ",".join(["distance [m]"] + [f"{k} [{unit}]" for k in columns])
-    data = np.column_stack([profile.distance] + [np.asarray(v) * factor for v in columns.values()])
-    comments = [f"# tractor-ride {type(profile).__name__.lower()}: {profile.name}"]
-    for key in ("generator", "description", "method", "road_class", "gd_n0", "waviness", "seed",
-                "track_width", "coherence", "source"):
-        if key in profile.meta:
-            comments.append(f"# {key} = {profile.meta[key]}")
-    with open(os.fspath(path), "w", encoding="utf-8", newline="\n") as fh:
-        fh.write("\n".join(comments) + "\n" + header + "\n")
-        np.savetxt(fh, data, fmt="%.17g", delimiter=",")

@@ -2,7 +2,9 @@
 
 :class:`Profile` is the elevation of one wheel track [m] against distance along it [m]; it knows
 its length, spacing, RMS elevation and displacement power spectral density (PSD) in spatial
-frequency [cycles/m], exports itself to CSV and plots itself through :mod:`tractor_ride.plots`.
+frequency [cycles/m] and exports itself to CSV; :func:`tractor_ride.plots.plot_profile` and
+:func:`~tractor_ride.plots.plot_profile_psd` draw it (the road layer knows nothing of plotting,
+which reads the road's ISO 8608 classes).
 
 :class:`Track` is a :class:`Profile` whose elevation is the mean of a left and a right strip
 (the input of the half, i.e. pitch-plane, model; see :func:`tractor_ride.road.wheel_inputs`),
@@ -15,6 +17,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import os
+
 import numpy as np
 
 from ..errors import RoadError
@@ -23,6 +27,8 @@ __all__ = ["Profile", "Track", "profile_psd"]
 
 #: relative tolerance within which a profile's spacing counts as uniform [-]
 UNIFORM_RTOL = 1e-6
+#: Fewest points of a segment of a profile's PSD (Welch's method, :func:`profile_psd`).
+_PSD_MIN_POINTS = 8
 
 
 def _frozen_copy(values) -> np.ndarray:
@@ -204,22 +210,7 @@ class Profile:
             Length unit of the elevation column, ``"m"`` or ``"mm"`` (distance is in m).
             Values are written with 17 significant digits, so a round trip in ``"m"`` is exact.
         """
-        from .files import write_table
-
         write_table(path, self, {"elevation": np.asarray(self.elevation)}, unit)
-
-    def plot(self, ax=None, **kwargs):
-        """Plot elevation against distance; see :func:`tractor_ride.plots.plot_profile`."""
-        from ..plots import plot_profile
-
-        return plot_profile(self, ax=ax, **kwargs)
-
-    def plot_psd(self, ax=None, **kwargs):
-        """Plot the PSD over the ISO 8608 class bands; see
-        :func:`tractor_ride.plots.plot_profile_psd`."""
-        from ..plots import plot_profile_psd
-
-        return plot_profile_psd(self, ax=ax, **kwargs)
 
 
 @dataclass(frozen=True, eq=False)
@@ -291,9 +282,27 @@ class Track(Profile):
     def to_csv(self, path, unit: str = "m") -> None:
         """Write the track as CSV (distance, left, right) that
         :func:`tractor_ride.road.load_track` reads back; see :meth:`Profile.to_csv`."""
-        from .files import write_table
-
         write_table(path, self, {"left": self.left, "right": self.right}, unit)
+
+
+def write_table(path, profile: Profile, columns: dict, unit: str = "m") -> None:
+    """Write distance [m] and ``columns`` (name -> elevation [m]) in ``unit`` as CSV.
+
+    Values carry 17 significant digits, so a round trip in metres is exact.
+    """
+    factor = {"m": 1.0, "mm": 1e3}.get(unit)
+    if factor is None:
+        raise RoadError(f"unit = {unit!r}: expected 'm' or 'mm'")
+    header = ",".join(["distance [m]"] + [f"{k} [{unit}]" for k in columns])
+    data = np.column_stack([profile.distance] + [np.asarray(v) * factor for v in columns.values()])
+    comments = [f"# tractor-ride {type(profile).__name__.lower()}: {profile.name}"]
+    for key in ("generator", "description", "method", "road_class", "gd_n0", "waviness", "seed",
+                "track_width", "coherence", "source"):
+        if key in profile.meta:
+            comments.append(f"# {key} = {profile.meta[key]}")
+    with open(os.fspath(path), "w", encoding="utf-8", newline="\n") as fh:
+        fh.write("\n".join(comments) + "\n" + header + "\n")
+        np.savetxt(fh, data, fmt="%.17g", delimiter=",")
 
 
 def profile_psd(profile: Profile, segment_length: float | None = None,
@@ -325,15 +334,22 @@ def profile_psd(profile: Profile, segment_length: float | None = None,
 
     dx = profile.spacing
     z = profile._uniform_elevation()
-    if segment_length is None:
+    if z.size < _PSD_MIN_POINTS:
+        raise RoadError(
+            f"profile {profile.name!r} has {z.size} points ({profile.length:g} m at "
+            f"{dx:g} m spacing): a PSD needs at least {_PSD_MIN_POINTS} points per segment; "
+            f"give a longer or more finely sampled profile")
+    default = segment_length is None
+    if default:
         segment_length = min(profile.length / 2.0, 1000.0)
     nperseg = int(round(segment_length / dx))
-    if nperseg < 8 or nperseg > z.size:
+    if not _PSD_MIN_POINTS <= nperseg <= z.size:
+        what = (f"the default segment_length (half the profile, {segment_length:g} m)"
+                if default else f"segment_length = {segment_length:g} m")
         raise RoadError(
-            f"profile {profile.name!r}: segment_length = {segment_length} m gives "
-            f"{nperseg} points per segment; allowed 8 to {z.size} points "
-            f"({8 * dx:g} m to {profile.length:g} m)"
-        )
+            f"profile {profile.name!r}: {what} is {nperseg} points at {dx:g} m spacing; "
+            f"allowed {_PSD_MIN_POINTS} to {z.size} points ({_PSD_MIN_POINTS * dx:g} m to "
+            f"{z.size * dx:g} m)")
     n, gd = welch(z, fs=1.0 / dx, window="hann", nperseg=nperseg, noverlap=nperseg // 2,
                   detrend=detrend, scaling="density")
     return n, gd

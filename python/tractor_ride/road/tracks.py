@@ -80,9 +80,37 @@ _load_specs()
 
 def _track_spec(name):
     if name not in TRACKS:
-        raise RoadError(f"track {name!r} is not built in; available: {', '.join(TRACKS)} "
-                        f"(read your own ordinates with load_track)")
+        import difflib
+
+        close = difflib.get_close_matches(str(name), list(TRACKS), n=1, cutoff=0.6)
+        hint = f"did you mean {close[0]!r}? " if close else ""
+        raise RoadError(f"track {name!r} is not built in; {hint}available: {', '.join(TRACKS)} "
+                        f"(read your own ordinates with load_track or load_file)")
     return TRACKS[name]
+
+
+def named_road(road):
+    """A road given by the name of a built-in track (:data:`TRACKS`) as that track; any
+    other value unchanged (the runs check it).
+
+    Parameters
+    ----------
+    road : str, Profile, Track or WheelInputs
+        ``"synthetic-100m"`` and the other names of :data:`TRACKS`, or a road object.
+
+    Returns
+    -------
+    Profile, Track or WheelInputs
+
+    Raises
+    ------
+    RoadError
+        For text that is not the name of a built-in track, naming the built-in ones.
+    """
+    from ..units import scalar
+
+    road = scalar(road)
+    return track(road.strip()) if isinstance(road, str) else road
 
 
 def synthetic_track(name: str, *, n_min: float | None = None, n_max: float | None = None,

@@ -243,8 +243,9 @@ def estimate_coherence(track: Track, segment_length: float | None = None,
         segment_length = track.length / 4.0
     nper = int(round(segment_length / dx))
     if nper < 8 or nper > left.size:
-        raise RoadError(f"segment_length = {segment_length} m gives {nper} points per segment; "
-                        f"allowed 8 to {left.size}")
+        raise RoadError(f"track {track.name!r}: segment_length = {segment_length:g} m is {nper} "
+                        f"points at {dx:g} m spacing; allowed 8 to {left.size} points "
+                        f"({8 * dx:g} m to {left.size * dx:g} m)")
     kw = dict(fs=1.0 / dx, window="hann", nperseg=nper, noverlap=nper // 2, detrend="linear")
     n, gll = welch(left, **kw)
     _, grr = welch(right, **kw)

@@ -112,8 +112,8 @@ def cases(params, road, speed, *, valve9="closed", cases: Sequence[str] = ("I", 
     ----------
     params : Params, mapping, path or None
         Parameter set (None: CF700 defaults).
-    road : Profile or WheelInputs
-        Road, e.g. ``tr.road.track("synthetic-100m")``.
+    road : Profile, WheelInputs or str
+        Road, e.g. ``tr.road.track("synthetic-100m")``, or the name of a built-in track.
     speed : float or str
         Forward speed [m/s] (or text such as ``"7 km/h"``), within
         :data:`tractor_ride.limits.SPEED_RANGE`.

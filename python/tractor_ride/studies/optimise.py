@@ -24,7 +24,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ParameterError, TractorRideError
 from .executor import Settings
 from .points import METRICS, _base_params, check_axes, check_name, si_value
 from .sweep import _check_study, run_points
@@ -102,6 +102,13 @@ class ParetoResult:
         self.objectives = objectives
         self.meta = meta
 
+    @property
+    def failed(self):
+        """Rows of :attr:`history` whose design could not run (infeasible), with their error."""
+        if not len(self.history):
+            return self.history
+        return self.history[self.history["status"] != "ok"]
+
     def to_csv(self, path, history: bool = False) -> None:
         """Write the front (or the whole history)."""
         (self.history if history else self.table).to_csv(path, index=False)
@@ -128,14 +135,16 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
              cluster=None, jobs=None, progress: Callable[[int, int], None] | None = None,
              duration=None, fs: float = 500.0, solver=None, chunk: int | None = None,
              study: str | None = "optimise", retry_failed: bool = False,
-             model: str = "planar") -> ParetoResult:
+             model: str = "planar", exclusive: bool = False,
+             replace: bool = False) -> ParetoResult:
     """Pareto front of strut designs (NSGA-II, pymoo) minimising ``objectives``.
 
     Parameters
     ----------
     params : Params, mapping, path or None
         Base parameter set.
-    road : Profile or WheelInputs
+    road : Profile, WheelInputs or str
+        Road of every run, or the name of a built-in track (``"synthetic-100m"``).
     speed : float
         Forward speed [m/s].
     variables : mapping, optional
@@ -147,17 +156,27 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
     pop_size, generations : int
         NSGA-II population size and number of generations (``pop_size * generations`` runs).
     case : str
-        Case of every run (IV: the strut is active).
+        Case of every run (IV: the strut is active), in any letter case.
     valve9 : optional
         Valve-9 opening when ``"valve9"`` is not a variable (None: as in ``params``).
     seed : int
         Seed of the search; with the same seed and store a re-run resumes from the store.
     store, cluster, jobs, progress, duration, fs, solver, chunk, study, retry_failed, model
         As for :func:`~tractor_ride.studies.sweep`; progress counts evaluations.
+    exclusive : bool
+        The store holds this optimisation alone (as the command line's folder does): a store
+        that holds another study, or runs of none it names, is refused before any run; the
+        same optimisation again (inputs, seed, generations) replays and resumes. Default
+        False: the store may hold other studies.
+    replace : bool
+        Make the store hold this optimisation alone by deleting its other runs first, instead
+        of refusing.
 
     Returns
     -------
     ParetoResult
+        A design that cannot run is kept in :attr:`ParetoResult.history` with its ``status``
+        and ``error`` (:attr:`ParetoResult.failed`).
     """
     import pandas as pd
     from pymoo.algorithms.moo.nsga2 import NSGA2
@@ -166,7 +185,9 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
     from pymoo.problems.static import StaticProblem
 
     from .. import limits
-    from ..model import _model_kind, switches_for, valve9_area
+    from ..model import _check_road, _model_kind, case_name, valve9_area
+    from .store import Store
+    from .sweep import study_definition
 
     if variables is not None and not isinstance(variables, Mapping):
         raise ParameterError(f"variables = {variables!r}: expected a mapping of name to "
@@ -189,7 +210,11 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
     generations = limits.integer(generations, "generations", 1, 100_000)
     seed = limits.integer(seed, "seed", 0, 2**32 - 1)
     speed = limits.speed(speed)
-    switches_for(case)
+    road = _check_road(road)
+    try:
+        case = case_name(case)
+    except TractorRideError as exc:
+        raise ParameterError(str(exc)) from None
     if "valve9" not in spec:
         valve9_area(valve9)
     settings = Settings(duration=duration, fs=fs, solver=solver, model=_model_kind(model))
@@ -202,6 +227,18 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
         if isinstance(s, list):
             corners += [{**corners[0], name: v} for v in s]
     _check_study(base, road, corners, settings, cluster, jobs, chunk)
+    if (exclusive or replace) and store is not None:
+        definition = study_definition(
+            "optimise", base, road, settings, speed=speed, case=case, seed=seed,
+            variables={k: list(v) for k, v in spec.items()}, objectives=objectives,
+            pop_size=pop_size, generations=generations,
+            valve9=None if "valve9" in spec else valve9)
+        st = store if isinstance(store, Store) else Store(store)
+        try:
+            st.hold(definition, replace=replace)
+        finally:
+            if st is not store:
+                st.close()
     xl = np.array([0.0 if isinstance(s, list) else s[0] for s in spec.values()])
     xu = np.array([len(s) - 1e-9 if isinstance(s, list) else s[1] for s in spec.values()])
     problem = Problem(n_var=len(spec), n_obj=len(objectives), n_ieq_constr=1, xl=xl, xu=xu)

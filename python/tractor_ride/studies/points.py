@@ -11,8 +11,9 @@ variables:
 * ``"case"`` - case I-IV of the paper;
 * ``"valve9"`` - valve-9 opening: ``"closed"``, ``"open"`` (5 mm), a diameter [m] or text.
 
-:func:`points` lists the points of a sweep, :func:`resolve` turns one into SI parameters, speed
-and case. Running them is :mod:`tractor_ride.studies.sweep`; their keys in the store are
+:func:`points` lists the points of a sweep; :func:`resolve_point` turns one into SI
+parameters, speed, case and its table row, converting each value once (:func:`si_value`, the
+one conversion of a study's values; :func:`grid` for a range). Running them is :mod:`tractor_ride.studies.sweep`; their keys in the store are
 :mod:`tractor_ride.studies.keys`.
 """
 
@@ -29,10 +30,11 @@ import numpy as np
 from .. import limits
 from ..errors import ParameterError
 from ..params import SCHEMA, Params, default_params, load_params
-from ..units import to_si
+from ..units import scalar, to_si
 
-__all__ = ["LINKED", "Linked", "METRICS", "STUDY_VARIABLES", "points", "resolve", "check_name",
-           "check_axes", "check_points", "si_value", "valve9_area", "valve9_diameter"]
+__all__ = ["LINKED", "Linked", "METRICS", "STUDY_VARIABLES", "points", "resolve",
+           "resolve_point", "Resolved", "grid", "check_name", "check_axes", "check_points",
+           "si_value", "valve9_area", "valve9_diameter"]
 
 #: Metric columns of a study table (``Response.comfort()``): the Table 2 columns first.
 METRICS: tuple[str, ...] = (
@@ -117,10 +119,42 @@ def check_name(name: str) -> None:
         f"{', '.join(STUDY_VARIABLES)})")
 
 
-def si_value(name: str, value) -> float:
-    """SI value of a varied name (a linked diameter stays a diameter [m]; a reading its name)."""
+def si_value(name: str, value):
+    """The value of a varied name in SI: the one conversion of a study's values.
+
+    Parameters
+    ----------
+    name : str
+        A name :func:`check_name` accepts.
+    value : float, str or numpy scalar
+        An SI number or text with a unit (``"0.5 L"``, ``"7 km/h"``).
+
+    Returns
+    -------
+    float or str
+        ``speed`` [m/s]; a dotted or ``a+b`` name in the unit of its parameter; a linked name
+        in the unit of its value (a linked diameter stays a diameter [m]); a reading its name;
+        ``case`` its canonical name (``"iv"`` -> ``"IV"``); ``valve9`` as given (its area is
+        :func:`valve9_area`).
+
+    Raises
+    ------
+    ParameterError
+        For a value of the wrong unit, or a case or reading that does not exist.
+    """
+    from ..errors import ModelError
+    from ..model import case_name
+
+    value = scalar(value)
     if name == "speed":
         return to_si(value, "velocity", "speed")
+    if name == "case":
+        try:
+            return case_name(value)
+        except ModelError as exc:
+            raise ParameterError(str(exc)) from None
+    if name == "valve9":
+        return value
     if name in LINKED:
         return to_si(value, LINKED[name].dimension, name)
     first = _targets(name)[0]
@@ -129,6 +163,37 @@ def si_value(name: str, value) -> float:
 
         return _check(SCHEMA[first], value)
     return to_si(value, SCHEMA[first].dimension, name)
+
+
+def grid(name: str, start, stop, n: int) -> list:
+    """``n`` evenly spaced values of a varied name from ``start`` to ``stop`` (both included),
+    in SI (the ``--vary NAME=START:STOP:N`` of the command line).
+
+    Parameters
+    ----------
+    name : str
+        A numeric name :func:`check_name` accepts (not ``case``, ``valve9`` or a reading).
+    start, stop : float or str
+        The ends, SI numbers or text with units (``"0.3 L"``).
+    n : int
+        Number of values, 1 to 100 000 (1: ``start`` alone).
+
+    Returns
+    -------
+    list of float
+        The values [SI], as :func:`si_value` gives them.
+
+    Raises
+    ------
+    ParameterError
+        For a name that takes no range, an ``n`` out of range or ends of the wrong unit.
+    """
+    check_name(name)
+    if name in ("case", "valve9") or (name in SCHEMA and SCHEMA[name].choices):
+        raise ParameterError(f"vary {name}: takes a list of values, not a range START:STOP:N")
+    n = limits.integer(n, f"vary {name}: N of START:STOP:N", 1, 100_000)
+    a, b = si_value(name, start), si_value(name, stop)
+    return [a + (b - a) * i / max(n - 1, 1) for i in range(n)]
 
 
 def valve9_area(valve9) -> float | None:
@@ -145,35 +210,75 @@ def valve9_diameter(valve9) -> float:
     return math.nan if a is None else math.sqrt(4.0 * a / math.pi)
 
 
-def resolve(base: Params, point: Mapping[str, Any]) -> tuple[Params, float, str]:
-    """The parameter set, speed [m/s] and case of a point (may raise ParameterError)."""
+@dataclass(frozen=True)
+class Resolved:
+    """A point turned into the inputs of its run (:func:`resolve_point`).
+
+    Attributes
+    ----------
+    params : Params
+        The complete parameter set [SI] (valve 9 in ``strut.valve9_area``).
+    speed : float
+        Forward speed [m/s].
+    case : str
+        Case ``"I"`` to ``"IV"``.
+    row : dict
+        The point as a table shows it: each varied value in SI (:func:`si_value`), ``speed``
+        [m/s], ``case``, ``valve9`` as given (when no axis and no ``valve9`` set it: the
+        diameter of the parameters [m]) and ``valve9_diameter``, the diameter it ran with [m].
+    """
+
+    params: Params
+    speed: float
+    case: str
+    row: dict
+
+
+def resolve_point(base: Params, point: Mapping[str, Any]) -> Resolved:
+    """The parameter set, speed [m/s], case and table row of a point: every value of a point
+    is turned into SI here, once (:func:`si_value`).
+
+    Raises
+    ------
+    ParameterError
+        For a name, unit, value or range that is wrong, naming it.
+    """
     changes: dict[str, Any] = {}
+    row: dict[str, Any] = {}
     for name, value in point.items():
+        check_name(name)
+        v = si_value(name, value)
+        row[name] = v
         if name in STUDY_VARIABLES:
             continue
-        if name in LINKED:
-            spec = LINKED[name]
-            v = to_si(value, spec.dimension, name)
-            if spec.diameter:
-                if not (math.isfinite(v) and v >= 0):
-                    raise ParameterError(f"{name} = {value!r}: a diameter must be >= 0 m")
-                v = math.pi * v * v / 4.0
-            for t in spec.targets:
-                changes[t] = v
-        else:
-            for t in _targets(name):
-                changes[t] = value
+        if name in LINKED and LINKED[name].diameter:
+            if not (math.isfinite(v) and v >= 0):
+                raise ParameterError(f"{name} = {value!r}: a diameter must be >= 0 m")
+            v = math.pi * v * v / 4.0
+        for t in _targets(name):
+            changes[t] = v
     area = valve9_area(point.get("valve9"))
     if area is not None:
         if "strut.valve9_area" in changes:
             raise ParameterError("valve 9 is given twice: as 'valve9' and as a parameter")
         changes["strut.valve9_area"] = area
     params = base.replace(**changes) if changes else base
-    speed = limits.speed(point["speed"])
-    case = point.get("case", "IV")
-    if not isinstance(case, str) or case.strip().upper() not in ("I", "II", "III", "IV"):
-        raise ParameterError(f"case = {case!r}: allowed 'I', 'II', 'III', 'IV'")
-    return params, speed, case.strip().upper()
+    if "speed" not in row:
+        raise ParameterError(f"point {dict(point)!r}: no speed; every point names its speed [m/s]")
+    speed = limits.speed(row["speed"])
+    case = row.get("case", "IV")
+    diameter = math.sqrt(4.0 * params["strut.valve9_area"] / math.pi)
+    if row.get("valve9") is None and "strut.valve9_area" not in changes:
+        row["valve9"] = diameter  # as in the parameters, the same for every point
+    row.update(speed=speed, case=case, valve9_diameter=diameter)
+    return Resolved(params, speed, case, row)
+
+
+def resolve(base: Params, point: Mapping[str, Any]) -> tuple[Params, float, str]:
+    """The parameter set, speed [m/s] and case of a point (:func:`resolve_point`; may raise
+    ParameterError)."""
+    r = resolve_point(base, point)
+    return r.params, r.speed, r.case
 
 
 def _sets(name: str) -> tuple[str, ...]:
@@ -208,21 +313,28 @@ def check_axes(names: Sequence[str], valve9=None) -> None:
                              f"used) or vary 'valve9' instead")
 
 
-def check_points(base: Params, pts: Sequence[Mapping[str, Any]]) -> None:
+def check_points(base: Params, pts: Sequence[Mapping[str, Any]]) -> list[Resolved]:
     """Resolve every point before any run: a name, value, unit or range that is wrong raises
     here, naming the point, instead of failing every run afterwards.
+
+    Returns
+    -------
+    list of Resolved
+        The points resolved (:func:`resolve_point`), in order.
 
     Raises
     ------
     ParameterError
         Naming the first point that cannot be set up and why.
     """
+    out = []
     for i, p in enumerate(pts):
         try:
-            resolve(base, p)
+            out.append(resolve_point(base, p))
         except ParameterError as exc:
             shown = ", ".join(f"{k}={v!r}" for k, v in p.items())
             raise type(exc)(f"point {i + 1} of {len(pts)} ({shown}): {exc}") from None
+    return out
 
 
 def _as_list(v) -> list:
@@ -297,19 +409,11 @@ def _base_params(params) -> Params:
 
 
 def _point_row(point: Mapping[str, Any]) -> dict:
-    """A point in SI for the table (varied values as numbers; valve9 as given + diameter)."""
+    """A point that could not be resolved, for the table and the store: as given (numpy
+    values as the numbers they hold, anything else JSON cannot hold as text)."""
     row = {}
     for n, v in point.items():
-        if n in ("case", "valve9"):
-            row[n] = v
-            continue
-        try:
-            row[n] = si_value(n, v)
-        except ParameterError:
-            row[n] = v
-    try:
-        row["valve9_diameter"] = valve9_diameter(point.get("valve9"))
-    except (ParameterError, ValueError, TypeError):
-        row["valve9_diameter"] = math.nan
+        v = scalar(v)
+        row[n] = v if v is None or isinstance(v, (str, int, float)) else str(v)
+    row["valve9_diameter"] = math.nan
     return row
-

@@ -76,7 +76,8 @@ def sensitivity(params, road, speed, *, variables: Mapping[str, tuple],
     ----------
     params : Params, mapping, path or None
         Base parameter set.
-    road : Profile or WheelInputs
+    road : Profile, WheelInputs or str
+        Road of every run, or the name of a built-in track (``"synthetic-100m"``).
     speed : float
         Forward speed [m/s] (unless ``"speed"`` is a variable).
     variables : mapping of name to (low, high)
@@ -109,6 +110,9 @@ def sensitivity(params, road, speed, *, variables: Mapping[str, tuple],
     from SALib.analyze import sobol as sobol_analyze
     from SALib.sample import sobol as sobol_sample
 
+    from ..model import _check_road
+
+    road = _check_road(road)
     if not isinstance(variables, Mapping):
         raise ParameterError(f"variables = {variables!r}: expected a mapping of name to "
                              f"(low, high)")

@@ -25,6 +25,15 @@ computes only the points whose hash is missing. Runs that failed with a model or
 are deterministic and are not recomputed unless asked (``retry_failed=True`` in
 :func:`~tractor_ride.studies.sweep`, ``--retry-failed`` on the command line).
 
+A store may hold one study alone (:meth:`Store.hold`, ``exclusive=True`` of
+:func:`~tractor_ride.studies.sweep` and :func:`~tractor_ride.studies.optimise`; always in a
+folder of the command line, whose tables describe one study): the table ``meta`` records the
+study's kind and inputs (key ``"study"``), and a different study is refused before it runs,
+naming the store and what differs, unless asked to replace it (``replace=True``,
+``--replace``: the runs that are not points of the new study are deleted). A sweep run again,
+or with points added, holds only runs of its own and resumes; an optimisation resumes when its
+inputs are the ones recorded.
+
 Several runners on one store share the points: before computing a chunk a runner *claims* its
 points in one transaction (table ``claims``: hash, owner, host, process, heartbeat), skipping
 points stored or claimed by another; it then waits for the points others claimed and takes
@@ -78,6 +87,8 @@ _COLUMNS = ("hash", "study", "point", "params", "metrics", "status", "error", "s
 _SQLITE_MAGIC = b"SQLite format 3\x00"
 #: A claim whose heartbeat is older than this [s] belongs to a runner taken as dead.
 STALE_AFTER = 600.0
+#: Key of the table ``meta`` that records the study a store holds (:meth:`Store.hold`).
+STUDY_KEY = "study"
 _HOST = socket.gethostname()
 _WHAT_TO_DO = ("it is left as it is; give another store (another --out folder) or move the "
                "file away")
@@ -301,6 +312,72 @@ class Store:
             row = con.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()
         return default if row is None else json.loads(row[0])
 
+    # -- one study per store ----------------------------------------------------------------
+    def study(self) -> dict | None:
+        """The study this store holds (:meth:`hold`): its kind and inputs, or None."""
+        return self.get_meta(STUDY_KEY)
+
+    def hold(self, definition: Mapping, hashes: Sequence[str] | None = None, *,
+             replace: bool = False) -> int:
+        """Make this store hold the one study ``definition``, or refuse: before a study runs.
+
+        The store is kept for a study whose points are known (``hashes``, a sweep) when every
+        run it holds is a point of it (the same study run again, or with points added); for
+        one whose points are not known in advance (an optimisation) when its ``definition``
+        is the one recorded. ``replace`` deletes the runs that are not points of it (all of
+        them without ``hashes``) instead of refusing.
+
+        Parameters
+        ----------
+        definition : mapping
+            The study's kind (``"kind"``: ``"sweep"``, ``"optimise"``) and the inputs that fix
+            its runs (JSON values), recorded in the table ``meta``.
+        hashes : sequence of str, optional
+            The inputs hashes of its points.
+        replace : bool
+            Delete the other runs rather than refuse.
+
+        Returns
+        -------
+        int
+            The runs deleted.
+
+        Raises
+        ------
+        StoreError
+            For a store that holds another study: one line naming the store, what differs
+            and what to do (another store, or ``replace``).
+        """
+        new = json.loads(json.dumps(dict(definition), sort_keys=True, default=str))
+        old = self.study()
+        with self._guard("cannot be read") as con:
+            stored = [r[0] for r in con.execute("SELECT hash FROM runs")]
+        keep = None if hashes is None else set(hashes)
+        other = [h for h in stored if keep is None or h not in keep]
+        if replace:
+            deleted = self._delete_runs(other)
+        elif (not other) if keep is not None else (not stored or old == new):
+            deleted = 0
+        else:
+            kind = _kind(new)
+            raise StoreError(f"{self.path} holds {_other_study(old, new, len(other), len(stored))}; "
+                             f"run this {kind} into another store (another --out folder), or "
+                             f"replace that one (replace=True, --replace: its runs that are not "
+                             f"points of this {kind} are deleted)")
+        self.set_meta(STUDY_KEY, new)
+        return deleted
+
+    def _delete_runs(self, hashes: Sequence[str]) -> int:
+        """Delete the runs (and claims) of ``hashes`` in one transaction; returns how many."""
+        with self._guard("cannot be written") as con, con:
+            n = 0
+            for i in range(0, len(hashes), 500):
+                part = list(hashes[i:i + 500])
+                q = ", ".join("?" * len(part))
+                n += con.execute(f"DELETE FROM runs WHERE hash IN ({q})", part).rowcount
+                con.execute(f"DELETE FROM claims WHERE hash IN ({q})", part)
+        return n
+
     # -- sharing the points between runners -----------------------------------------------
     @staticmethod
     def new_owner() -> str:
@@ -443,6 +520,40 @@ class Store:
         """Export :meth:`load` to Parquet (needs pyarrow)."""
         df = self.load(study, params)
         _parquet_safe(df).to_parquet(path, index=False)
+
+
+def _kind(definition: Mapping) -> str:
+    kind = definition.get("kind", "study")
+    return {"optimise": "optimisation"}.get(kind, kind)
+
+
+def _shown(value, width: int = 48) -> str:
+    text = json.dumps(value, sort_keys=True, default=str)
+    return text if len(text) <= width else text[:width - 3] + "..."
+
+
+def _other_study(old: Mapping | None, new: Mapping, n_other: int, n_stored: int) -> str:
+    """What a store holds instead of the study ``new``, for the one-line refusal."""
+    runs = f"{n_other} run{'s' if n_other != 1 else ''}"
+    if old is None:
+        return (f"{runs} of a study it does not describe (written before tractor-ride recorded "
+                f"the study of a store, or outside a study)")
+    kind = _kind(old)
+    if old == new:
+        return (f"{runs} of this {kind} keyed by other inputs (a version's other defaults or "
+                f"track data)")
+    diff = [f"{runs}{'' if n_other == n_stored else ' not of this one'}"]
+    for key in sorted(set(old) | set(new)):
+        a, b = old.get(key), new.get(key)
+        if a == b:
+            continue
+        if isinstance(a, Mapping) and isinstance(b, Mapping) and key != "vary":
+            names = sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
+            diff.append(f"{key} {', '.join(names[:3])}{' ...' if len(names) > 3 else ''} differ")
+        else:
+            diff.append(f"{key} {_shown(a)} there, {_shown(b)} here")
+    what = "; ".join(diff[:5]) + ("; ..." if len(diff) > 5 else "")
+    return f"{'another' if kind == _kind(new) else 'a'} {kind} ({what})"
 
 
 def _parquet_safe(df):

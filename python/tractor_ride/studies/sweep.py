@@ -6,6 +6,8 @@ with everything else that fixes the run (speed, case, road, duration, sample rat
 hash is the key of the run in a :class:`~tractor_ride.studies.store.Store`, so a study run
 again computes only what is missing. A point that fails (a value out of range, a set-up
 without static equilibrium, a solver failure) is recorded with its error and the study goes on.
+With ``exclusive=True`` (the command line's) the store holds the one sweep
+(:meth:`~tractor_ride.studies.store.Store.hold`).
 """
 
 from __future__ import annotations
@@ -18,13 +20,14 @@ from typing import Any, Callable, Mapping, Sequence
 
 from .. import limits
 from ..errors import ParameterError, TractorRideError
+from ..units import scalar
 from .executor import Settings, Task, check_cluster, chunked, get_executor
 from .keys import _settings_key, inputs_hash, road_hash
 from .points import (METRICS, STUDY_VARIABLES, _as_list, _base_params, _point_row, check_axes,
-                     check_points, points, resolve)
+                     check_points, points, resolve_point, si_value)
 from .store import Store, _utc, package_version
 
-__all__ = ["SweepResult", "sweep", "run_points"]
+__all__ = ["SweepResult", "sweep", "run_points", "study_definition"]
 
 
 def _check_settings(road, settings: Settings, cluster, jobs) -> None:
@@ -48,9 +51,9 @@ def _check_study(base, road, pts, settings: Settings, cluster, jobs, chunk) -> N
     _check_settings(road, settings, cluster, jobs)
     if chunk is not None:
         limits.integer(chunk, "chunk", 1)
-    check_points(base, pts)
-    if pts:
-        slowest = min(limits.speed(p["speed"]) for p in pts)
+    resolved = check_points(base, pts)
+    if resolved:
+        slowest = min(r.speed for r in resolved)
         _check_size(road, slowest, base, limits.duration(settings.duration),
                     limits.rate(settings.fs, "fs"),
                     1 + len(SPATIAL_METRIC_CHANNELS if settings.model == "spatial" else METRIC_CHANNELS),
@@ -61,7 +64,8 @@ def run_points(params, road, pts: Sequence[Mapping[str, Any]], *, settings: Sett
                store=None, cluster=None, jobs=None, progress: Callable | None = None,
                chunk: int | None = None, study: str | None = None,
                retry_failed: bool = False, poll: float = 0.5,
-               summary: dict | None = None) -> list[dict]:
+               summary: dict | None = None, hold: Mapping | None = None,
+               replace: bool = False) -> list[dict]:
     """Run points (resolving, hashing, skipping stored ones); one record per point, in order.
 
     A record: ``{"point": SI row, "hash", "status", "error", "metrics", "seconds", "stored"}``
@@ -72,6 +76,10 @@ def run_points(params, road, pts: Sequence[Mapping[str, Any]], *, settings: Sett
     (:meth:`~tractor_ride.studies.store.Store.claim`), so that several runners on one store
     share the points; the points other runners claimed are waited for (polled every ``poll``
     seconds) and taken over if their runner dies.
+
+    With ``hold`` (a study's definition, :func:`study_definition`) the store must hold this
+    study alone: :meth:`~tractor_ride.studies.store.Store.hold` is asked with the points'
+    hashes before anything is read or run (``replace``: the other runs are deleted).
     """
     base = _base_params(params)
     rkey = road_hash(road)
@@ -87,20 +95,23 @@ def run_points(params, road, pts: Sequence[Mapping[str, Any]], *, settings: Sett
         rows: list[dict] = []
         failed_setup: dict[str, dict] = {}
         for p in pts:
-            row = _point_row(p)
-            rows.append(row)
             try:
-                prm, spd, cs = resolve(base, p)
-                h = inputs_hash(prm.to_dict(), spd, cs, rkey, settings)
+                r = resolve_point(base, p)
+                row, prm = r.row, r.params.to_dict()
+                h = inputs_hash(prm, r.speed, r.case, rkey, settings)
                 if h not in tasks:
-                    tasks[h] = Task(h, prm.to_dict(), spd, cs)
+                    tasks[h] = Task(h, prm, r.speed, r.case)
             except TractorRideError as exc:  # the point cannot even be set up: a recorded failure
+                row = _point_row(p)
                 h = hashlib.sha256(json.dumps(
                     {"unresolved": p, "base": base.to_dict(), "road": rkey,
                      **_settings_key(settings)}, sort_keys=True, default=str).encode()).hexdigest()
                 failed_setup[h] = {"hash": h, "status": "error", "metrics": {}, "seconds": 0.0,
                                    "error": f"{type(exc).__name__}: {exc}", "params": {}}
+            rows.append(row)
             hashes.append(h)
+        if hold is not None and st is not None:
+            st.hold(hold, hashes, replace=replace)
         row_of = {h: r for h, r in zip(hashes, rows)}
         total = len(row_of)
         results: dict[str, dict] = {}
@@ -195,6 +206,19 @@ def _ordered(results, hashes, rows) -> list[dict]:
     return [{**results[h], "point": row} for h, row in zip(hashes, rows)]
 
 
+def study_definition(kind: str, base, road, settings: Settings, **inputs) -> dict:
+    """What fixes the runs of a study, for the store that holds it
+    (:meth:`~tractor_ride.studies.store.Store.hold`): its kind, the base parameters (those
+    changed from the defaults), the road (name and SHA-256), the settings and ``inputs`` as
+    given (JSON; text for what JSON cannot hold)."""
+    defined = {"kind": kind, "params": dict(base.changed()),
+               "road": {"name": getattr(road, "name", None), "sha256": road_hash(road)},
+               "duration": settings.duration, "fs": settings.fs, "model": settings.model,
+               "switches": dict(sorted(settings.switches.items())),
+               "solver": None if settings.solver is None else repr(settings.solver), **inputs}
+    return json.loads(json.dumps(defined, sort_keys=True, default=str))
+
+
 class SweepResult:
     """Result of :func:`sweep`.
 
@@ -269,18 +293,20 @@ def _check_metrics(metrics) -> list[str]:
 
 
 def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV",
-          valve9=("closed", "open"), metrics=None, store=None, cluster=None, jobs=None,
+          valve9=None, metrics=None, store=None, cluster=None, jobs=None,
           progress: Callable[[int, int], None] | None = None, duration=None, fs: float = 500.0,
           solver=None, chunk: int | None = None, study: str | None = None,
-          retry_failed: bool = False, model: str = "planar", **switches) -> SweepResult:
+          retry_failed: bool = False, model: str = "planar", exclusive: bool = False,
+          replace: bool = False, **switches) -> SweepResult:
     """Sweep parameters over a road; in parallel locally or on a Dask cluster; resumable.
 
     Parameters
     ----------
     params : Params, mapping, path or None
         Base parameter set (None: the CF700 defaults).
-    road : Profile or WheelInputs
-        Road for every run (e.g. ``tr.road.track("synthetic-100m")``).
+    road : Profile, WheelInputs or str
+        Road for every run (e.g. ``tr.road.track("synthetic-100m")``, or the name of a
+        built-in track, ``"synthetic-100m"``).
     speed : float or str
         Forward speed [m/s] of every point (unless ``"speed"`` is varied).
     vary : mapping of name to list, or list of point mappings
@@ -291,15 +317,18 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
     mode : {"product", "list"}
         Cartesian product of the lists, or the points in order (see :func:`points`).
     case : str or list of str
-        Case(s) I-IV.
+        Case(s) I-IV, in any letter case (the table records ``"IV"``).
     valve9 : str, float, list or None
-        Valve-9 opening(s): "closed", "open", a diameter [m] or text; None keeps
-        ``strut.valve9_area`` of ``params``. A ``"valve9"`` vary name takes its place.
+        Valve-9 opening(s): "closed", "open", a diameter [m] or text, or a list of them (each
+        a point of its own: ``["closed", "open"]`` doubles the points, as the paper's
+        Figures 13-15 do). None (default) keeps ``strut.valve9_area`` of ``params``: one
+        point per value of ``vary``. A ``"valve9"`` vary name takes its place.
     metrics : list of str, optional
         Metric columns of the table (default all of :data:`METRICS`; all are always stored).
     store : str, path or Store, optional
         SQLite store: finished runs are committed as they finish; runs already in it (same
-        inputs hash) are not recomputed.
+        inputs hash) are not recomputed. Several studies may share a store (their common
+        points are run once) unless ``exclusive``.
     cluster : str or distributed.Client, optional
         Dask scheduler address ``"tcp://host:port"`` or a client; default: local threads.
     jobs : int, optional
@@ -322,6 +351,14 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
         The assembly of every run (part of the inputs hash). On the spatial model the metrics
         also hold the roll and lateral ones and the three-axis exposure
         (``Response.comfort()``), which the table keeps.
+    exclusive : bool
+        The store holds this sweep alone, as a folder of the command line does
+        (:meth:`~tractor_ride.studies.store.Store.hold`): a store holding runs that are not
+        points of this sweep is refused before any run (the same sweep run again, or with
+        points added, resumes). Default False: the store may hold other studies.
+    replace : bool
+        Make the store hold this sweep alone by deleting its runs that are not points of it,
+        instead of refusing (those that are are kept, not run again).
 
     Returns
     -------
@@ -337,10 +374,14 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
         that set one parameter, settings out of range (speed, duration, fs, jobs) or a batch
         beyond the memory budget.
     ClusterError, StoreError
-        For a cluster address or store that cannot be used.
+        For a cluster address or store that cannot be used; with ``exclusive``, a store that
+        holds another study.
     """
+    from ..model import _check_road
+
     if vary is None:
         vary = {}
+    road = _check_road(road)
     mets = _check_metrics(metrics)
     valve9 = None if (isinstance(vary, Mapping) and "valve9" in vary) else valve9
     pts = points(vary, mode=mode, speed=speed, case=case, valve9=valve9)
@@ -357,10 +398,20 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
                         model=_model_kind(model))
     base = _base_params(params)
     _check_study(base, road, pts, settings, cluster, jobs, chunk)
+    cases = [si_value("case", c) for c in _as_list(case)]
+    case = cases[0] if isinstance(case, str) else cases
+    speed = limits.speed(speed)
+    hold = None
+    if exclusive or replace:
+        given = ({n: [scalar(x) for x in _as_list(v)] for n, v in vary.items()}
+                 if isinstance(vary, Mapping) else
+                 [{n: scalar(x) for n, x in p.items()} for p in vary])
+        hold = study_definition("sweep", base, road, settings, vary=given, mode=mode,
+                                speed=speed, case=case, valve9=valve9)
     summary: dict = {}
     recs = run_points(base, road, pts, settings=settings, store=store, cluster=cluster,
                       jobs=jobs, progress=progress, chunk=chunk, study=study,
-                      retry_failed=retry_failed, summary=summary)
+                      retry_failed=retry_failed, summary=summary, hold=hold, replace=replace)
     if metrics is None:  # metrics the comfort module adds later are kept as well
         extra = {k for r in recs for k in (r.get("metrics") or {}) if k not in METRICS}
         mets = mets + sorted(extra)

@@ -35,8 +35,8 @@ def run_measures(params=None, road=None, speed: float = 2.0, *, case: str = "IV"
     Parameters
     ----------
     params : Params, mapping or None
-    road : Profile, optional
-        Default ``tr.road.track("synthetic-100m")``.
+    road : Profile or str, optional
+        Default ``tr.road.track("synthetic-100m")``; or the name of a built-in track.
     speed : float
         Forward speed [m/s].
     case, valve9
@@ -66,6 +66,7 @@ def run_measures(params=None, road=None, speed: float = 2.0, *, case: str = "IV"
     """
     from ...comfort.spectra import dominant_frequency
     from ...model import simulate
+    from ...model import _check_road
     from ...road import track
     from ..points import _base_params, resolve
 
@@ -73,7 +74,7 @@ def run_measures(params=None, road=None, speed: float = 2.0, *, case: str = "IV"
     point = {"speed": speed, "case": case, "valve9": valve9,
              **{k.replace("__", "."): v for k, v in changes.items()}}
     p, spd, cs = resolve(base, point)
-    road = road if road is not None else track("synthetic-100m")
+    road = _check_road(road if road is not None else track("synthetic-100m"))
     res = simulate(p, road, spd, case=cs, valve9=None, duration=duration)
     ch = res.channels
     eq = res.meta["equilibrium"]

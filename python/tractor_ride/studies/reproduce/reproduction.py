@@ -172,8 +172,8 @@ def reproduce(params=None, road=None, *, readings="all", table: Mapping | None =
     params : Params, mapping, path or None
         Parameter set (None: the CF700 defaults; ``tr.load_params("cf700-table2-fit")`` the
         calibrated set).
-    road : Profile, optional
-        Road of every run (default ``tr.road.track("synthetic-100m")``).
+    road : Profile or str, optional
+        Road of every run, or the name of a built-in track (default ``"synthetic-100m"``).
     readings : {"all", "single", "default"} or sequence of Reading
         ``"all"``: the default, each reading alone and every combination of the available
         readings (the best combination searched among them); ``"single"``: the default and
@@ -199,13 +199,14 @@ def reproduce(params=None, road=None, *, readings="all", table: Mapping | None =
     """
     import pandas as pd
 
+    from ...model import _check_road
     from ...road import track
     from ..points import _base_params
     from ..store import package_version
 
     t0 = time.perf_counter()
     base = _base_params(params)
-    road = road if road is not None else track("synthetic-100m")
+    road = _check_road(road if road is not None else track("synthetic-100m"))
     run, singles, skipped = _readings_list(readings, table, base)
     data = evaluate(base, road, run, grid=grid, table2_speed=table2_speed, store=store,
                     cluster=cluster, jobs=jobs, progress=progress, duration=duration, fs=fs)
