@@ -37,7 +37,7 @@ class RoadFigures:
     name : str
         The profile's (and strip's) name.
     max_slope : float
-        Largest |dz/dx| between neighbouring points [-].
+        Largest ``|dz/dx|`` between neighbouring points [-].
     gd_n0 : float or None
         ISO 8608 roughness Gd(n0) fitted to the profile [m^3]; None when the profile is too short
         or too coarse for a fit (fewer than 3 one-third-octave bands).
