@@ -18,7 +18,7 @@ UNITS = {"m/s^2", "rad/s^2", "m/s^1.75", "N", "m", "s", "-"}
 @pytest.fixture(scope="module")
 def runs():
     road = tr.road.track("synthetic-35m")
-    return {model: tr.simulate(None, road, 2.0, case="IV", duration=2.0, fs=200.0, model=model)
+    return {model: tr.simulate(None, road, 2.0, case="IV", duration=3.0, fs=200.0, model=model)
             for model in ("planar", "spatial")}
 
 
@@ -47,7 +47,7 @@ def test_labels_are_distinct_and_the_units_agree():
 
 
 def test_simulate_spatial_writes_a_unit_and_a_label_on_every_row(tmp_path, capsys):
-    code = cli.main(["simulate", "--model", "spatial", "--duration", "2", "--fs", "200",
+    code = cli.main(["simulate", "--model", "spatial", "--duration", "3", "--fs", "200",
                      "--road", "synthetic-35m", "--no-figures", "--out", str(tmp_path)])
     out = capsys.readouterr().out
     assert code == 0
@@ -60,3 +60,35 @@ def test_simulate_spatial_writes_a_unit_and_a_label_on_every_row(tmp_path, capsy
     # printed: each key with its label, value and unit
     line = next(x for x in out.splitlines() if x.startswith("seat_acc_y_rms "))
     assert re.search(r"seat y RMS\s+[0-9.e+-]+\s+m/s\^2$", line), line
+
+
+def test_every_channel_s_rms_is_labelled_by_its_pattern_with_the_model_s_unit():
+    """A ``<channel>_rms`` key of any channel of either model (those the spatial model gains,
+    the seat pad's and the floor sensor's, included) has a label and the unit the model gives
+    the channel (tractor_ride.model.UNITS, an independent table), without a line for it in
+    METRICS; a key of neither kind is not a metric."""
+    from tractor_ride.comfort import metric_info
+    from tractor_ride.model import CHANNELS, SPATIAL_CHANNELS, UNITS as CHANNEL_UNITS
+
+    channels = sorted(set(CHANNELS) | set(SPATIAL_CHANNELS))
+    assert {"seat_pad_acc_y", "cabin_floor_sensor_acc_z", "left_strut_force"} <= set(channels)
+    for c in channels:
+        info = metric_info(f"{c}_rms")
+        assert info is not None, c
+        assert f"{c}_rms" in METRICS and METRIC_UNITS[f"{c}_rms"] == info.unit
+        if c in CHANNEL_UNITS:
+            assert info.unit == CHANNEL_UNITS[c], (c, info.unit, CHANNEL_UNITS[c])
+        assert info.label.endswith(" RMS") and "_" not in info.label, (c, info.label)
+    # the listed keys read the same as their pattern would: one naming throughout
+    assert metric_label("seat_pad_acc_y_rms") == "seat pad y RMS [m/s^2]"
+    assert metric_label("cabin_floor_sensor_acc_x_rms") == "cabin floor sensor x RMS [m/s^2]"
+    assert metric_label("front_left_tyre_dynamic_load_rms") == \
+        "front left tyre dyn. load RMS [N]"
+    assert metric_label("valve9_flow_rms") == "valve 9 flow RMS [m^3/s]"
+    for key in ("status", "seconds", "seat_pad_acc_q_rms", "_rms"):
+        assert metric_info(key) is None and key not in METRICS, key
+        assert metric_label(key) == key
+    with pytest.raises(KeyError):
+        METRIC_UNITS["status"]
+    # iterating gives the listed keys only (the docs list them; a table loops over them)
+    assert "seat_pad_acc_y_rms" not in list(METRICS) and len(list(METRICS)) == len(METRICS)

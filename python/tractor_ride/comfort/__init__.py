@@ -19,7 +19,7 @@ from . import spectra  # noqa: F401
 from .exposure import (AXIS_FACTORS, COMFORT_BANDS, EAV_A8, EAV_VDV, ELV_A8, ELV_VDV,
                        comfort_band, daily_exposure_a8, exposure_limits, vdv_exposure,
                        vector_sum)
-from .labels import METRIC_UNITS, METRICS, MetricLabel, metric_label
+from .labels import METRIC_UNITS, METRICS, MetricLabel, metric_info, metric_label
 from .metrics import (BasicMethodCheck, basic_method_check, crest_factor, evdv,
                       mtvv, ride_summary, rms, running_rms, seat, vdv, weighted_rms)
 from .three_axis import AXIS_WEIGHTINGS, SeatExposure, seat_exposure
@@ -34,5 +34,5 @@ __all__ = [
     "basic_method_check", "AXIS_FACTORS", "vector_sum", "daily_exposure_a8", "vdv_exposure",
     "exposure_limits", "EAV_A8", "ELV_A8", "EAV_VDV", "ELV_VDV", "COMFORT_BANDS",
     "comfort_band", "seat", "ride_summary", "METRIC_UNITS", "AXIS_WEIGHTINGS", "SeatExposure",
-    "seat_exposure", "METRICS", "MetricLabel", "metric_label",
+    "seat_exposure", "METRICS", "MetricLabel", "metric_label", "metric_info",
 ]

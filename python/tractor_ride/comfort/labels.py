@@ -6,13 +6,22 @@ three-axis ones of :func:`~tractor_ride.comfort.seat_exposure`) to its display l
 The HTML report, the command line's tables and the how-to guides take their headers from here
 (:func:`metric_label`); the keys themselves stay what code and stored tables use.
 :data:`METRIC_UNITS` is the unit alone, by key.
+
+A key not listed is read by its pattern (:func:`metric_info`): ``<channel>_rms``, the RMS about
+the mean of a channel, takes its unit from the channel's name (``<body>_acc_x/y/z`` [m/s^2],
+``<body>_acc_pitch/roll/yaw`` [rad/s^2], ``*_load``, ``*_force`` [N], ``*_deflection`` [m],
+...), so a channel the model gains (``seat_pad_acc_y``, ``cabin_floor_sensor_acc_z``) has its
+metric labelled without a line here; ``key in METRICS`` and ``METRICS[key]`` answer for those
+keys too, iterating lists the keys above.
 """
 
 from __future__ import annotations
 
+import re
+from collections.abc import Iterator, Mapping
 from typing import NamedTuple
 
-__all__ = ["METRICS", "METRIC_UNITS", "MetricLabel", "metric_label"]
+__all__ = ["METRICS", "METRIC_UNITS", "MetricLabel", "metric_label", "metric_info"]
 
 
 class MetricLabel(NamedTuple):
@@ -35,8 +44,7 @@ def _three_axis() -> dict[str, MetricLabel]:
     return out
 
 
-#: Display label and SI unit of each metric key.
-METRICS: dict[str, MetricLabel] = {
+_LISTED: dict[str, MetricLabel] = {
     # the paper's Table 2 (unweighted RMS about the mean) and SEAT
     "seat_acc_z_rms": MetricLabel("seat z RMS", "m/s^2"),
     "chassis_acc_x_rms": MetricLabel("chassis x RMS", "m/s^2"),
@@ -69,8 +77,86 @@ METRICS: dict[str, MetricLabel] = {
     "vdv_day": MetricLabel("daily VDV, dominant axis", "m/s^1.75"),
 }
 
+#: A channel's quantity and SI unit by the ending of its name (the model's naming: the axis of
+#: an acceleration last, a load or force ``*_load``/``*_force``), first match wins.
+_CHANNEL_PATTERNS: tuple[tuple[str, str, str], ...] = (
+    (r"(?P<body>.+)_acc_(?P<what>x|y|z)", "{body} {what}", "m/s^2"),
+    (r"(?P<body>.+)_(?P<what>x|y|z)_acc", "{body} {what}", "m/s^2"),
+    (r"(?P<body>.+)_acc_(?P<what>pitch|roll|yaw)", "{body} {what}", "rad/s^2"),
+    (r"(?P<body>.+)_dynamic_load", "{body} dyn. load", "N"),
+    (r"(?P<body>.+)_(?P<what>load|force)", "{body} {what}", "N"),
+    (r"(?P<body>.+)_(?P<what>deflection|sway)", "{body} {what}", "m"),
+    (r"(?P<body>.+)_(?P<what>velocity)", "{body} {what}", "m/s"),
+    (r"(?P<body>.+)_(?P<what>pressure)", "{body} {what}", "Pa"),
+    (r"(?P<body>.+)_(?P<what>volume)", "{body} {what}", "m^3"),
+    (r"(?P<body>.+)_(?P<what>flow)", "{body} {what}", "m^3/s"),
+)
+
+
+def metric_info(key: str) -> MetricLabel | None:
+    """The label and unit of a metric key, listed or read from its pattern.
+
+    Parameters
+    ----------
+    key : str
+        A metric key (``"seat_wk_rms"``, ``"seat_pad_acc_y_rms"``).
+
+    Returns
+    -------
+    MetricLabel or None
+        The entry of :data:`METRICS`; for ``<channel>_rms`` of a channel not listed, the
+        channel's quantity with ``RMS`` and the unit its name implies; None for a key of
+        neither kind (``"status"``).
+
+    Examples
+    --------
+    >>> metric_info("cabin_floor_sensor_acc_z_rms")
+    MetricLabel(label='cabin floor sensor z RMS', unit='m/s^2')
+    >>> metric_info("status") is None
+    True
+    """
+    key = str(key)
+    listed = _LISTED.get(key)
+    if listed is not None or not key.endswith("_rms"):
+        return listed
+    channel = key[: -len("_rms")]
+    for pattern, label, unit in _CHANNEL_PATTERNS:
+        m = re.fullmatch(pattern, channel)
+        if m:
+            parts = {k: v.replace("_", " ").replace("valve9", "valve 9")
+                     for k, v in m.groupdict().items()}
+            return MetricLabel(label.format(**parts) + " RMS", unit)
+    return None
+
+
+class _Metrics(Mapping):
+    """The listed metrics; a key read by its pattern is found too (:func:`metric_info`)."""
+
+    def __init__(self, field: int | None = None):
+        self._field = field
+
+    def __getitem__(self, key):
+        m = metric_info(key) if isinstance(key, str) else None
+        if m is None:
+            raise KeyError(key)
+        return m if self._field is None else m[self._field]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(_LISTED)
+
+    def __len__(self) -> int:
+        return len(_LISTED)
+
+    def __repr__(self) -> str:
+        return repr(dict(self))
+
+
+#: Display label and SI unit of each metric key (a mapping; ``<channel>_rms`` keys not listed
+#: are found by their pattern, :func:`metric_info`).
+METRICS: Mapping[str, MetricLabel] = _Metrics()
+
 #: SI unit of each metric key (for table headers and the ``unit`` column of metrics tables).
-METRIC_UNITS: dict[str, str] = {k: v.unit for k, v in METRICS.items()}
+METRIC_UNITS: Mapping[str, str] = _Metrics(field=1)
 
 
 def metric_label(key: str, unit: bool = True) -> str:
@@ -86,7 +172,8 @@ def metric_label(key: str, unit: bool = True) -> str:
     Returns
     -------
     str
-        ``"seat a_w (Wk) [m/s^2]"``; a key not in :data:`METRICS` comes back as it is.
+        ``"seat a_w (Wk) [m/s^2]"``; a key neither in :data:`METRICS` nor of a channel's
+        pattern (:func:`metric_info`) comes back as it is.
 
     Examples
     --------
@@ -94,8 +181,10 @@ def metric_label(key: str, unit: bool = True) -> str:
     'seat y RMS [m/s^2]'
     >>> metric_label("a8", unit=False)
     'A(8), dominant axis'
+    >>> metric_label("seat_pad_acc_y_rms")
+    'seat pad y RMS [m/s^2]'
     """
-    m = METRICS.get(str(key))
+    m = metric_info(key)
     if m is None:
         return str(key)
     return f"{m.label} [{m.unit}]" if unit else m.label
