@@ -94,6 +94,9 @@ CONFIGS = {
     "IV-lossless": dict(case="IV", damping=False, friction=False, orifice_losses=False, tyre_relaxation=False),
     "IV-asymmetric": dict(case="IV", params=tr.default_params().replace(**{
         "chassis.cg_lateral_offset": 0.08, "hitch.lower_link_angle": 0.2, "strut.polytropic_exponent": 1.4})),
+    "IV-wheel-plane": dict(case="IV", wheel_plane_contact=True),
+    "II-wheel-plane-seat-at-floor": dict(case="II", wheel_plane_contact=True, params=tr.default_params().replace(**{
+        "seat.horizontal_spring_height": 0.0})),
 }
 
 
@@ -177,7 +180,7 @@ def test_mass_matrix_against_the_reference(name):
         assert np.max(np.abs(off)) <= 1e-12 * np.max(np.abs(want))
 
 
-@pytest.mark.parametrize("name", ["IV", "IV-lossless", "IV-asymmetric"])
+@pytest.mark.parametrize("name", ["IV", "IV-lossless", "IV-asymmetric", "IV-wheel-plane"])
 def test_energy_against_the_reference(name):
     core, ref, sw = _pair(**CONFIGS[name])
     rng = np.random.default_rng(9)
@@ -208,11 +211,14 @@ def test_equilibrium_stays_at_rest(case, valve9):
                ("front_left", "front_right", "rear_left", "rear_right")) < 1e-6
 
 
-@pytest.mark.parametrize("case,cross", [("IV", False), ("IV", True), ("III", False)])
-def test_energy_is_conserved_without_losses(case, cross):
+@pytest.mark.parametrize("case,cross,in_plane", [("IV", False, False), ("IV", True, False),
+                                                 ("III", False, False), ("IV", False, True)])
+def test_energy_is_conserved_without_losses(case, cross, in_plane):
     """Kinetic + gravity + elastic + gas constant to 1e-6 relative over 10 s with damping,
-    friction, orifice losses and the relaxation dampers off (as the planar test)."""
-    lossless = dict(damping=False, friction=False, orifice_losses=False, tyre_relaxation=False)
+    friction, orifice losses and the relaxation dampers off (as the planar test); also with the
+    vertical tyre forces at the wheel-plane contacts (`wheel_plane_contact`)."""
+    lossless = dict(damping=False, friction=False, orifice_losses=False, tyre_relaxation=False,
+                    wheel_plane_contact=in_plane)
     extra = {"cross_connected": cross} if case == "IV" else {}
     kick = {"chassis_vel_z": 0.08, "chassis_vel_roll": 0.06, "chassis_vel_pitch": 0.04,
             "chassis_vel_y": 0.05, "axle_vel_roll": -0.1, "cabin_vel_roll": 0.05,
@@ -284,6 +290,7 @@ def _roll_plane(p, sw):
     kyf = p["tyre_front.cornering_stiffness"] / p["tyre_front.lateral_relaxation_length"] / 2
     kyr = p["tyre_rear.cornering_stiffness"] / p["tyre_rear.lateral_relaxation_length"] / 2
     kdy = p["seat.lateral_stiffness"]
+    hs = hm + p["seat.horizontal_spring_height"]  # the cabin end of the seat's lateral spring
     bc = p["strut.lateral_position"]
     # loads at rest (the planar model's, halved per side)
     eq = build(p, model="spatial", **sw).equilibrium()
@@ -304,18 +311,19 @@ def _roll_plane(p, sw):
                   [0, 0, 0, md]])
     # potential energy: tyre springs vertical (rear on the chassis roll, front on the axle roll)
     # and lateral (ground points at -h_b, front at -r_f below the axle), the cylinders between
-    # chassis and axle roll, the seat laterally at the floor height h_m; second-order terms of
+    # chassis and axle roll, the seat laterally at h_s, seat.horizontal_spring_height above the
+    # floor height h_m; second-order terms of
     # the preloads and gravity: rear hubs at r_r - h_b, cylinder tops at z_H, the cabin's and
     # the driver's weight at h_c and h_m
     K = np.zeros((4, 4))
     K[0, 0] = 2 * kyr + 2 * kyf + kdy
-    K[0, 1] = K[1, 0] = 2 * kyr * hb - 2 * kyf * zH - kdy * hm
+    K[0, 1] = K[1, 0] = 2 * kyr * hb - 2 * kyf * zH - kdy * hs
     K[0, 2] = K[2, 0] = 2 * kyf * rf
     K[0, 3] = K[3, 0] = -kdy
-    K[1, 1] = (2 * kr * (trr / 2) ** 2 + 2 * kc * bc ** 2 + 2 * kyr * hb ** 2 + 2 * kyf * zH ** 2 + kdy * hm ** 2
+    K[1, 1] = (2 * kr * (trr / 2) ** 2 + 2 * kc * bc ** 2 + 2 * kyr * hb ** 2 + 2 * kyf * zH ** 2 + kdy * hs ** 2
                + 2 * F_r * (rr - hb) + 2 * F_c * zH - mc * g * hc - md * g * hm)
     K[1, 2] = K[2, 1] = -2 * kc * bc ** 2 - 2 * kyf * zH * rf
-    K[1, 3] = K[3, 1] = kdy * hm
+    K[1, 3] = K[3, 1] = kdy * hs
     K[2, 2] = 2 * kf * (tf / 2) ** 2 + 2 * kc * bc ** 2 + 2 * kyf * rf ** 2
     K[3, 3] = kdy
     return M, K
@@ -329,7 +337,7 @@ def test_roll_frequencies_against_the_closed_form():
     """The roll-plane modes of the simplified configuration (cabin locked, no implement, the
     chassis rolling on the tyres and the cylinders, the pendulum axle on its tyres and the
     cylinders, the driver laterally on the seat): the eigenfrequencies of the hand-written
-    4 x 4 model (0.9995, 2.030, 2.648, 10.86 Hz) against (a) the modes of the linearised core,
+    4 x 4 model (0.9899, 2.041, 2.660, 10.86 Hz) against (a) the modes of the linearised core,
     to 1e-8, and (b) the spectrum of a run driven by a pure roll excitation (anti-phase strips),
     within 0.5 % (the spectral resolution)."""
     p = tr.default_params()
@@ -451,3 +459,63 @@ def test_the_symmetric_modes_contain_the_planar_ones(valve9):
         assert len(mine) > len(theirs)
         for f in theirs:
             assert np.min(np.abs(mine - f)) <= 1e-8 * f, (f, mine)
+
+
+# ------------------------------------------------------------------------ sensor readings
+def _rotation(roll, pitch):
+    """R = R_x(theta) R_y(phi) of docs/model.md section 12, written out here."""
+    ct, st, cp, sp = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch)
+    rx = np.array([[1, 0, 0], [0, ct, -st], [0, st, ct]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    return rx @ ry
+
+
+def test_the_seat_pad_and_floor_sensors_read_the_specific_force_in_the_cabin_axes():
+    """seat_pad_acc_* and cabin_floor_sensor_acc_* (docs/model.md section 15): R^T (a + g e_z)
+    - g e_z with R the cabin's attitude from the recorded states and a the recorded inertial
+    accelerations, to round-off; the lateral reading carries g sin(theta_cabin), which the
+    inertial one does not (measured on class C: the pad's weighted lateral value differs)."""
+    road = tr.road.iso8608_two_track("C", length=40.0, seed=3)
+    g = tr.default_params()["gravity.g"]
+    res = tr.simulate(None, road, 2.0, model="spatial", duration=18.0, fs=200.0, states=True)
+    roll, pitch = res.states["cabin_roll"], res.states["cabin_pitch"]
+    for point, sensor in (("seat", "seat_pad"), ("cabin_floor", "cabin_floor_sensor")):
+        a = np.vstack([res[f"{point}_acc_{ax}"] for ax in "xyz"])
+        want = np.empty_like(a)
+        for k in range(a.shape[1]):
+            want[:, k] = _rotation(roll[k], pitch[k]).T @ (a[:, k] + [0, 0, g]) - [0, 0, g]
+        got = np.vstack([res[f"{sensor}_acc_{ax}"] for ax in "xyz"])
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-10 * np.max(np.abs(want)))
+    # laterally the pitch does not enter: y'' cos(theta) + (z'' + g) sin(theta), the tilt term
+    # g sin(theta) of a rolled cabin included, and it matters on this road
+    lateral = np.cos(roll) * res["seat_acc_y"] + np.sin(roll) * (res["seat_acc_z"] + g)
+    np.testing.assert_allclose(res["seat_pad_acc_y"], lateral, rtol=0, atol=1e-12)
+    assert np.std(res["seat_pad_acc_y"] - res["seat_acc_y"]) > 0.05 * np.std(res["seat_acc_y"])
+
+
+def test_the_exposure_uses_the_seat_pad_reading():
+    """Response.comfort() of a spatial run judges the seat-pad reading (ISO 2631-1 measures on
+    the seat surface): its Wd lateral RMS is that of seat_pad_acc_y, not of seat_acc_y."""
+    road = tr.road.iso8608_two_track("C", length=40.0, seed=3)
+    res = tr.simulate(None, road, 2.0, model="spatial", duration=18.0, fs=200.0)
+    m = res.comfort()
+    pad = tr.comfort.seat_exposure(res.channels, 200.0, seat="seat_pad").metrics["seat_y_aw"]
+    inertial = tr.comfort.seat_exposure(res.channels, 200.0).metrics["seat_y_aw"]
+    assert m["seat_y_aw"] == pytest.approx(pad, rel=1e-12)
+    assert abs(pad - inertial) > 1e-3 * inertial
+
+
+@pytest.mark.parametrize("height", [0.0, 0.5])
+def test_the_seat_spring_height_moves_the_driver_lateral_mode_as_the_closed_form(height):
+    """seat.horizontal_spring_height enters the roll-plane closed form (_roll_plane): its modes
+    and the core's agree at the floor (0 m) and at the driver (0.5 m), and the two differ."""
+    p = tr.default_params().replace(**{"seat.horizontal_spring_height": height})
+    M, K = _roll_plane(p, ROLL_SWITCHES)
+    want = np.sort(np.sqrt(np.linalg.eigvals(np.linalg.solve(M, K)).real)) / (2 * np.pi)
+    f = np.asarray(tr.modes(p, model="spatial", speed=SPEED, **ROLL_SWITCHES).frequency)
+    for fw in want:
+        assert np.min(np.abs(f - fw)) / fw < 1e-8, (fw, f)
+    other = tr.default_params().replace(**{"seat.horizontal_spring_height": 0.5 - height})
+    M2, K2 = _roll_plane(other, ROLL_SWITCHES)
+    want2 = np.sort(np.sqrt(np.linalg.eigvals(np.linalg.solve(M2, K2)).real)) / (2 * np.pi)
+    assert np.max(np.abs(want - want2) / want) > 0.005
