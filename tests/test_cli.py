@@ -1,7 +1,9 @@
 """The ``tractor-ride`` command: every subcommand end to end on small inputs, and bad input.
 
 Runs in-process through ``cli.main([...])`` (fast) and once through the installed console
-script (subprocess). Short roads and runs: a 10 m ISO 8608 road, 2 s at 200 Hz.
+script (subprocess). Short roads and runs: a 10 m ISO 8608 road, 3 s at 200 Hz (at 2 m/s both
+axles reach the road: a shorter run warns, tractor_ride.plausibility; 200 Hz is above the
+178 Hz the Wk weighting needs).
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ import tractor_ride as tr
 from tractor_ride import cli, studies
 
 ROAD = "iso8608:C:10:1"
-SHORT = ["--road", ROAD, "--duration", "2", "--fs", "200"]
+SHORT = ["--road", ROAD, "--duration", "3", "--fs", "200"]
 
 
 def run(capsys, *argv):
@@ -117,7 +119,7 @@ def test_simulate(capsys, tmp_path):
     assert code == 0, err
     assert "seat_acc_z_rms" in out and "case III" in out and "m/s^2" in out
     df = pd.read_csv(tmp_path / "simulate_response.csv")
-    assert len(df) == 401 and "seat_acc_z" in df.columns
+    assert len(df) == 601 and "seat_acc_z" in df.columns
     metrics = pd.read_csv(tmp_path / "simulate_metrics.csv", index_col=0)
     assert metrics.loc["seat", "value"] > 0 and metrics.loc["seat_vdv", "unit"] == "m/s^1.75"
     # one copy of each table, in one format: no Parquet or SQLite copies beside the CSV
@@ -306,8 +308,8 @@ def test_road_generate_inspect_estimate(capsys, tmp_path):
     assert fit.loc["ISO 8608 class", "value"] in list("ABCDEFGH")
     # a generated road is a valid --road for a run
     code, _, err = run(capsys, "simulate", "--road", tmp_path / "road_generate.csv", "--duration",
-                       "1", "--fs", "100", "--out", tmp_path / "s", "--no-figures")
-    assert code == 0, err
+                       "3", "--fs", "200", "--out", tmp_path / "s", "--no-figures")
+    assert code == 0 and "warning" not in err, err
 
 
 def test_params_dump_is_the_full_commented_set(capsys, tmp_path):
@@ -399,6 +401,257 @@ def test_bad_parameter_file_names_the_key(capsys, tmp_path):
     bad.write_text('[strut]\naccumulator_a_volume = "-1 L"\n')
     code, _, err = run(capsys, "simulate", "--params", bad, *SHORT, "--out", tmp_path / "o")
     assert_one_line_error(code, err, contains="accumulator_a_volume")
+
+
+# ---------------------------------------------------------------------------------------------
+# plausibility at the command line (tractor_ride.plausibility): refused before any work, or
+# warned in one line
+
+
+def _mm_road(path, header_unit="m"):
+    """A class C road written in mm under a header that says ``header_unit`` (the issue's file)."""
+    prof = tr.road.iso8608("C", length=20, seed=1)
+    prof.to_csv(path, unit="mm")
+    path.write_text(path.read_text().replace("elevation [mm]", f"elevation [{header_unit}]"))
+    return prof
+
+
+def test_an_output_rate_too_low_for_the_weightings_is_refused_before_any_run(capsys, tmp_path):
+    low = tr.comfort.lowest_rate("Wk")  # twice the upper edge of the 80 Hz band: 178.3 Hz
+    assert 178 < low < 179
+    for argv in (["simulate", "--road", ROAD, "--fs", "1"],
+                 ["simulate", "--road", ROAD, "--fs", "0.1 kHz"],
+                 ["sweep", "--road", ROAD, "--fs", "1", "--vary", "speed=1,2"],
+                 ["cases", "--road", ROAD, "--fs", "100"]):
+        code, out, err = run(capsys, *argv, "--out", tmp_path / argv[0])
+        assert_one_line_error(code, err, contains="--fs")
+        assert "fs >= 179 Hz" in err and "Wk" in err, err
+        assert out == "" and not list((tmp_path / argv[0]).glob("*.csv"))  # nothing ran
+    # the lowest rate named is the lowest that works
+    code, _, err = run(capsys, "simulate", *SHORT[:4], "--fs", "179", "--out", tmp_path / "ok",
+                       "--no-figures")
+    assert code == 0, err
+
+
+def test_a_road_file_in_mm_is_refused_by_inspect_estimate_and_simulate(capsys, tmp_path):
+    path = tmp_path / "mm.csv"
+    prof = _mm_road(path)
+    assert tr.road.load_profile(path).rms == pytest.approx(1e3 * prof.rms, rel=1e-12)
+    for argv in (["road", "inspect", path], ["road", "estimate", path],
+                 ["simulate", "--road", path, "--duration", "3"]):
+        code, out, err = run(capsys, *argv, "--out", tmp_path / argv[1], "--quiet")
+        lines = [ln for ln in err.splitlines() if ln.startswith("tractor-ride")]
+        assert code == 1 and len(lines) == 1 and "error:" in lines[0], err
+        assert "is the unit mm?" in lines[0] and "mm.csv" in lines[0], lines[0]
+        assert "class H" in lines[0] or "slope" in lines[0]
+        assert out == "" and not (tmp_path / argv[1] / "simulate_response.csv").exists()
+    # the same file with the header's unit right is a road like any other
+    _mm_road(path, header_unit="mm")
+    code, out, err = run(capsys, "road", "inspect", path, "--out", tmp_path / "right",
+                         "--no-figures")
+    assert code == 0 and "error" not in err, err
+    fit = pd.read_csv(tmp_path / "right" / "road_inspect_summary.csv", index_col=0)
+    assert fit.loc["ISO 8608 class", "value"] in ("B", "C", "D")
+    assert float(fit.loc["RMS [mm]", "value"]) == pytest.approx(prof.rms * 1e3, rel=1e-3)
+
+
+def test_a_plausibility_warning_is_one_line_and_the_command_goes_on(capsys, tmp_path):
+    # 2 s at 2 m/s: the front wheel reaches the road, the rear wheel (one wheelbase behind) not
+    code, out, err = run(capsys, "simulate", "--road", ROAD, "--duration", "2", "--fs", "200",
+                         "--out", tmp_path, "--no-figures")
+    assert code == 0, err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    warned = [ln for ln in lines if ln.startswith("tractor-ride: warning: ")]
+    assert len(warned) == 1, err
+    assert "rear wheel" in warned[0] and "never reaches the road" in warned[0]
+    assert "Warning" not in err and "Traceback" not in err and ".py:" not in err
+    assert (tmp_path / "simulate_metrics.csv").is_file() and "seat_wk_rms" in out
+    # a study warns once for the message its every run repeats: a sweep of two speeds, of
+    # which the slower (1 m/s over 3 s) leaves the rear wheel on the lead-in
+    code, out, err = run(capsys, "sweep", "--road", ROAD, "--duration", "3", "--fs", "200",
+                         "--vary", "speed=1,2", "--out", tmp_path / "sw", "--no-figures")
+    assert code == 0, err
+    warned = [ln for ln in err.splitlines() if "warning:" in ln]
+    assert len(warned) == 1 and "at 1 m/s" in warned[0], err
+    # a long enough run does not warn
+    code, _, err = run(capsys, "simulate", *SHORT, "--out", tmp_path / "q", "--no-figures")
+    assert code == 0 and "warning" not in err, err
+
+
+# ---------------------------------------------------------------------------------------------
+# the API and the command line agree (issue 21): case names, track names, numpy scalars,
+# parameter names, the sweep's valve-9 default, advice that names options that exist
+
+
+def test_a_case_in_any_letter_case_is_recorded_as_its_name(capsys, tmp_path):
+    road = tr.road.iso8608("C", length=10, seed=1)
+    res = tr.simulate(None, road, 2.0, case="iv", duration=3.0, fs=200.0)
+    assert res.meta["case"] == "IV"
+    ref = tr.simulate(None, road, 2.0, case="IV", duration=3.0, fs=200.0)
+    np.testing.assert_array_equal(res.channels["seat_acc_z"], ref.channels["seat_acc_z"])
+    assert tr.simulate_many([None], road, 2.0, case=" ii ", duration=3.0,
+                            fs=200.0)[0].meta["case"] == "II"
+    table = studies.sweep(None, road, 2.0, vary={"case": ["iii", "IV"]}, duration=3.0,
+                          fs=200.0).table
+    assert list(table["case"]) == ["III", "IV"]
+    with pytest.raises(tr.errors.ModelError, match="allowed 'I', 'II', 'III', 'IV'"):
+        tr.simulate(None, road, 2.0, case="v", duration=3.0)
+    code, out, err = run(capsys, "simulate", *SHORT, "--case", "iv", "--out", tmp_path,
+                         "--no-figures")
+    assert code == 0, err
+    assert "case IV," in out
+    manifest = tomllib.loads((tmp_path / "simulate_manifest.toml").read_text())["manifest"]
+    assert manifest["inputs"]["case"] == "IV"
+
+
+def test_a_built_in_track_name_is_a_road_in_the_api_as_on_the_command_line():
+    by_name = tr.simulate(None, "synthetic-35m", 2.0, duration=3.0, fs=200.0)
+    by_object = tr.simulate(None, tr.road.track("synthetic-35m"), 2.0, duration=3.0, fs=200.0)
+    assert by_name.comfort() == by_object.comfort()
+    assert by_name.meta["road"] == by_object.meta["road"]
+    with pytest.raises(tr.errors.RoadError, match="did you mean 'synthetic-35m'"):
+        tr.simulate(None, "synthetic-53m", 2.0, duration=3.0)
+
+
+def test_numpy_scalars_are_the_numbers_they_hold():
+    road = tr.road.iso8608("C", length=10, seed=1)
+    ref = tr.simulate(None, road, 2.0, duration=3.0, fs=200.0, valve9="open").comfort()
+    for speed, duration, fs in ((np.array(2.0), np.array(3.0), np.array(200.0)),
+                                (np.float32(2.0), np.int64(3), np.float64(200.0))):
+        got = tr.simulate(None, road, speed, duration=duration, fs=fs,
+                          valve9=np.str_("open")).comfort()
+        assert got == ref
+    p = tr.default_params().replace(**{"chassis.mass": np.array(2700.0)})
+    assert p["chassis.mass"] == 2700.0 and type(p["chassis.mass"]) is float
+    with pytest.raises(tr.errors.ParameterError, match="speed"):
+        tr.simulate(None, road, np.array([2.0, 3.0]), duration=3.0)  # an array is no speed
+    with pytest.raises(tr.errors.ParameterError):
+        tr.simulate(None, road, np.bool_(True), duration=3.0)  # nor is a boolean
+
+
+def test_identify_refuses_an_unknown_target_before_it_prints(capsys, tmp_path):
+    for test in ("drop", "base", "longitudinal"):
+        code, out, err = run(capsys, "identify", test, "sample", "--target", "tyre_middle",
+                             "--out", tmp_path / test)
+        assert_one_line_error(code, err, contains="tyre_middle")
+        assert out == "", out  # no result table before the error
+        assert "'tyre_front'" in err
+        assert not list((tmp_path / test).glob("identify_*"))
+
+
+def test_road_inspect_of_a_five_point_file_says_why_there_is_no_class(capsys, tmp_path):
+    path = tmp_path / "five.csv"
+    path.write_text("distance [m],elevation [m]\n0,0\n1,0.01\n2,-0.005\n3,0.002\n4,0\n")
+    code, out, err = run(capsys, "road", "inspect", path, "--out", tmp_path / "o")
+    assert code == 0, err
+    assert "allowed 8 to 5" not in err and "8 m to 4 m" not in err
+    assert "5 points" in err and "at least 8 points" in err and "no ISO 8608 class" in err, err
+    summary = pd.read_csv(tmp_path / "o" / "road_inspect_summary.csv", index_col=0)
+    assert int(summary.loc["points", "value"]) == 5
+    assert "ISO 8608 class" not in summary.index
+    assert (tmp_path / "o" / "road_inspect.png").is_file()
+    assert not (tmp_path / "o" / "road_inspect_psd.png").exists()
+    code, _, err = run(capsys, "road", "estimate", path, "--out", tmp_path / "e", "--quiet")
+    assert_one_line_error(code, err, contains="at least 8 points")
+
+
+def test_sweep_runs_one_point_per_value_and_its_help_says_so(capsys, tmp_path):
+    _, out, _ = run(capsys, "sweep", "--help")
+    help_text = " ".join(out.split())
+    assert "One point per value of --vary, valve 9 as in the parameters unless --valve9" in help_text
+    assert "default as in the parameters (closed in the CF700 set)" in help_text
+    code, out, err = run(capsys, "sweep", *SHORT, "--vary", "speed=1.5,2", "--out", tmp_path,
+                         "--no-figures")
+    assert code == 0, err
+    table = pd.read_csv(tmp_path / "sweep.csv")
+    assert list(table["speed"]) == [1.5, 2.0] and "2 points" in out
+    # valve 9 as in the parameters: closed in the CF700 set, a diameter of 0
+    assert list(table["valve9_diameter"]) == [0.0, 0.0]
+    # the point is the run of the CF700 set as it is (with a study's tolerances)
+    single = tr.simulate(None, tr.road.iso8608("C", length=10, seed=1), 1.5, duration=3.0,
+                         fs=200.0, solver=studies.study_solver()).comfort()
+    assert table["seat_wk_rms"][0] == single["seat_wk_rms"]
+
+
+def test_a_too_long_duration_is_advised_with_options_that_exist(capsys, tmp_path):
+    code, _, err = run(capsys, "simulate", "--road", ROAD, "--duration", "300", "--out",
+                       tmp_path / "o")
+    assert_one_line_error(code, err, contains="give a duration of at most")
+    assert "lead_out" not in err and "lead-out" in err  # the figure is named, no option for it
+    import re
+
+    most = float(re.search(r"at most ([0-9.]+) s", err).group(1))
+    road = tr.road.iso8608("C", length=10, seed=1)
+    p = tr.default_params()
+    wheelbase = p["chassis.front_axle_distance"] + p["chassis.rear_axle_distance"]
+    assert most == pytest.approx((2.0 + road.length + wheelbase + 2.0) / 2.0, rel=1e-3)
+    code, _, err = run(capsys, "simulate", "--road", ROAD, "--duration", f"{most * 0.999:g}",
+                       "--fs", "200", "--out", tmp_path / "ok", "--no-figures")
+    assert code == 0, err  # the duration advised runs
+    # the API's wheel_inputs, where a lead-out is chosen, names it
+    with pytest.raises(tr.errors.RoadError, match="longer lead_out"):
+        tr.road.wheel_inputs(road, 2.0, wheelbase, duration=300.0, lead_out=1.0)
+
+
+# ---------------------------------------------------------------------------------------------
+# one study per store (issue 21): a different study into the same --out is refused
+
+
+def test_a_different_sweep_into_the_same_folder_is_refused_unless_replace(capsys, tmp_path):
+    first = ["sweep", *SHORT, "--vary", "speed=1.5,2", "--out", tmp_path, "--no-figures"]
+    code, _, err = run(capsys, *first)
+    assert code == 0, err
+    before = (tmp_path / "sweep.csv").read_text()
+    second = ["sweep", *SHORT, "--vary", "strut.accumulator_volume=0.4L,0.6L", "--out",
+              tmp_path, "--no-figures"]
+    code, out, err = run(capsys, *second)
+    assert_one_line_error(code, err, contains="holds another sweep")
+    assert "--replace" in err and "another --out" in err and "2 runs" in err
+    assert out == "" and (tmp_path / "sweep.csv").read_text() == before
+    assert len(studies.Store(tmp_path / "sweep.sqlite").load()) == 2
+    # the same sweep with a point added resumes (the store holds only points of it)
+    code, _, err = run(capsys, "sweep", *SHORT, "--vary", "speed=1.5,2,2.5", "--out", tmp_path,
+                       "--no-figures")
+    assert code == 0 and "resuming: 2 of 3 runs already in" in err, err
+    # --replace: the other sweep's runs deleted, this one's written
+    code, _, err = run(capsys, *second, "--replace")
+    assert code == 0, err
+    table = pd.read_csv(tmp_path / "sweep.csv")
+    stored = studies.Store(tmp_path / "sweep.sqlite").load()
+    assert len(table) == len(stored) == 2
+    assert sorted(stored["hash"]) == sorted(table["hash"])
+    assert list(table["strut.accumulator_volume"]) == pytest.approx([0.4e-3, 0.6e-3])
+
+
+def test_a_different_optimisation_into_the_same_folder_is_refused(capsys, tmp_path):
+    args = ["optimise", *SHORT, "--vary", "strut.accumulator_volume=0.3L:0.8L", "--population",
+            "4", "--generations", "1", "--out", tmp_path, "--no-figures"]
+    code, _, err = run(capsys, *args)
+    assert code == 0, err
+    code, _, err = run(capsys, *args)  # the same again replays from the store
+    assert code == 0 and "resuming" in err, err
+    code, out, err = run(capsys, *args, "--seed", "2")
+    assert_one_line_error(code, err, contains="holds another optimisation")
+    assert "seed 1 there, 2 here" in err and "--replace" in err and out == ""
+    code, _, err = run(capsys, *args, "--seed", "2", "--replace")
+    assert code == 0 and "resuming" not in err, err
+
+
+def test_optimise_exits_1_naming_the_evaluations_that_failed(capsys, tmp_path):
+    code, out, err = run(capsys, "optimise", *SHORT, "--vary",
+                         "strut.accumulator_a_precharge=5MPa:30MPa", "--vary", "valve9=closed,open",
+                         "--population", "6", "--generations", "2", "--out", tmp_path,
+                         "--no-figures", "--speed", "1.21")
+    history = pd.read_csv(tmp_path / "optimise_history.csv")
+    failed = history[history["status"] != "ok"]
+    assert 0 < len(failed) < len(history)  # some designs ran: the front is written
+    assert code == 1, err
+    last = err.strip().splitlines()[-1]
+    assert last.startswith(f"tractor-ride: error: {len(failed)} evaluation"), last
+    assert "optimise_history.csv" in last and "strut.accumulator_a_precharge=" in last
+    assert failed["error"].str.contains("EquilibriumError").all()
+    assert len(pd.read_csv(tmp_path / "optimise_pareto.csv")) >= 1
+    assert "Pareto front" in out
 
 
 # ---------------------------------------------------------------------------------------------

@@ -257,13 +257,27 @@ def _model(args) -> str:
     return getattr(args, "model", None) or "planar"
 
 
+def _fs(args) -> float:
+    """The output rate of ``--fs`` [Hz] (default 500 Hz), refused before any work when it is too
+    low for the ISO 2631-1 weightings every command's metrics use (rule "output rate" of
+    :data:`tractor_ride.plausibility.RULES`; the library's ``simulate`` only warns, having no
+    metrics)."""
+    from .. import limits
+    from ..comfort.weighting import check_rate
+
+    given = getattr(args, "fs", None)
+    if given is None:
+        return 500.0
+    return check_rate(limits.rate(_value(given), "--fs"), "Wk", "--fs")
+
+
 def _run_kwargs(args, road_default="synthetic-100m"):
     """road (read), speed, duration and fs of the run options, as the API takes them (numbers
-    or text with units; the API checks them)."""
+    or text with units; the API checks them; ``--fs`` is checked first, :func:`_fs`)."""
+    fs = _fs(args)
     return dict(road=_road_arg(args, road_default),
                 speed=_value(args.speed) if getattr(args, "speed", None) is not None else 2.0,
-                duration=_value(getattr(args, "duration", None)),
-                fs=_value(args.fs) if getattr(args, "fs", None) is not None else 500.0)
+                duration=_value(getattr(args, "duration", None)), fs=fs)
 
 
 def _road_input(road) -> dict:

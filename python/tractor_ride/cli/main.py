@@ -13,7 +13,9 @@ stdout and progress bars on stderr.
 Errors: every failure reaches the user as one line on stderr, ``tractor-ride: error:
 <reason>``, and exit code 1 (bad input, failed work, a command of which some cases or points
 failed) or 2 (a bad command line, or an option that does not apply to the command); no
-traceback. Only the errors of :class:`~tractor_ride.errors.TractorRideError` and of the file
+traceback. A :class:`~tractor_ride.errors.PlausibilityWarning` (an input or result that is
+valid but unlikely, :mod:`tractor_ride.plausibility`) is one line ``tractor-ride: warning:
+<message>`` on stderr, each message once, and the command goes on. Only the errors of :class:`~tractor_ride.errors.TractorRideError` and of the file
 system are reported so; anything else is a bug and keeps its traceback. This module is the
 only one of the package that prints.
 """
@@ -23,6 +25,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import warnings
 
 __all__ = ["main", "build_parser"]
 
@@ -267,6 +270,29 @@ def _one_line(exc: BaseException) -> str:
     return text or type(exc).__name__
 
 
+def _show_plausibility_warnings() -> None:
+    """Render each :class:`~tractor_ride.errors.PlausibilityWarning` as one line on stderr,
+    ``tractor-ride: warning: <message>``, each message once (a study's runs may repeat it);
+    other warnings as Python shows them. Called inside :func:`warnings.catch_warnings`."""
+    from ..errors import PlausibilityWarning
+
+    shown = set()
+    default = warnings.showwarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if not issubclass(category, PlausibilityWarning):
+            return default(message, category, filename, lineno, file, line)
+        text = " ".join(str(message).split())
+        if text not in shown:
+            shown.add(text)
+            # on a terminal, over the progress bar being drawn (it is drawn again after)
+            lead = "\r\x1b[K" if sys.stderr.isatty() else ""
+            sys.stderr.write(f"{lead}{PROG}: warning: {text}\n")
+
+    warnings.simplefilter("always", PlausibilityWarning)  # once per message: here, not per place
+    warnings.showwarning = show
+
+
 def main(argv=None) -> int:
     """Run the command line; returns the exit code (0 success, 1 bad input or failed work,
     2 usage).
@@ -303,7 +329,9 @@ def main(argv=None) -> int:
 
         if not os.environ.get("MPLBACKEND"):
             matplotlib.use("Agg")
-        return int(args.func(args) or 0)
+        with warnings.catch_warnings():
+            _show_plausibility_warnings()
+            return int(args.func(args) or 0)
     except KeyboardInterrupt:
         sys.stderr.write(f"{PROG}: interrupted\n")
         return 130

@@ -9,9 +9,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from .commands import _cases_inputs, _fail, _print_cases
-from .common import (_bar, _format, _manifest, _model, _note, _out, _params, _print_table, _road_arg,
-                     _road_input, _run_kwargs, _save_figure, _say, _studies, _usage, _value,
-                     _valve9, _write_table, load_road)
+from .common import (_bar, _format, _fs, _manifest, _model, _note, _out, _params,
+                     _print_table, _road_arg, _road_input, _run_kwargs, _save_figure, _say,
+                     _studies, _usage, _value, _valve9, _write_table, load_road)
 
 __all__ = ["cmd_sweep", "cmd_optimise", "cmd_report", "cmd_demo"]
 
@@ -112,6 +112,7 @@ def cmd_sweep(args) -> int:
 
     out, fmt = _out(args, "sweep"), _format(args)
     studies = _studies()
+    fs = _fs(args)
     road = _road_arg(args) if args.road else None
     params = _params(args) if args.params else None
     if args.preset:
@@ -153,7 +154,7 @@ def cmd_sweep(args) -> int:
     try:
         res = studies.sweep(kw.pop("params"), kw.pop("road"), kw.pop("speed"), store=str(store),
                             cluster=args.cluster, jobs=args.jobs, progress=bar,
-                            fs=_value(args.fs) if args.fs is not None else 500.0,
+                            fs=fs,
                             retry_failed=args.retry_failed, exclusive=True,
                             replace=args.replace, **kw)
     finally:

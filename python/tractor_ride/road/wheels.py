@@ -263,8 +263,8 @@ def wheel_inputs(profile: Profile, speed: float, wheelbase: float, *, duration=N
             f"needs: {duration:g} s at {v:g} m/s is {v * duration:g} m of travel, but lead-in "
             f"{l_in:g} m + profile {length:g} m + wheelbase {wb:g} m + lead-out {l_out:g} m "
             f"= {available:g} m; give a duration of at most {available / v:.4g} s or a longer "
-            f"road (or, building the wheel inputs with tr.road.wheel_inputs, a longer lead_out)"
-        )
+            f"road{' (or a longer lead_out)' if l_out != LEAD_OUT else ''}"
+        )  # lead_out named only to a caller who chose one: the runs and the CLI have none
     if dt is None:
         dt = min(profile.spacing / v, MAX_INPUT_STEP)
     dt = _positive("dt [s]", dt)
