@@ -72,7 +72,21 @@ df = pd.DataFrame(table).T
 df.to_csv(out / "exposure.csv")
 print(df.round(3))
 print(f"a_v = {m['seat_av']:.3f} m/s^2: {e.comfort_reaction} (ISO 2631-1 Annex C)")
-print(f"A(8) = {m['a8']:.3f} m/s^2 on axis {e.dominant_axis_a8}; 2002/44/EC: {e.limits}")
+
+
+def verdict(value, action, limit, unit):
+    """Directive 2002/44/EC's word on a daily value: against its action and limit values."""
+    where = ("above the limit value" if value >= limit else "above the action value"
+             if value >= action else "below the action value")
+    return f"{where} {limit if value >= limit else action:g} {unit}"
+
+
+c = tr.comfort
+print(f"A(8) = {m['a8']:.3f} m/s^2 on axis {e.dominant_axis_a8}: "
+      f"{verdict(m['a8'], c.EAV_A8, c.ELV_A8, 'm/s^2')} (2002/44/EC)")
+print(f"daily VDV = {m['vdv_day']:.2f} m/s^1.75 on axis {e.dominant_axis_vdv}: "
+      f"{verdict(m['vdv_day'], c.EAV_VDV, c.ELV_VDV, 'm/s^1.75')} (2002/44/EC)")
+print("as flags:", ", ".join(f"{k} {'yes' if v else 'no'}" for k, v in e.limits.items()))
 
 # %%
 # On this road the lateral and fore-aft exposures are as large as the vertical one: with its
@@ -81,7 +95,13 @@ print(f"A(8) = {m['a8']:.3f} m/s^2 on axis {e.dominant_axis_a8}; 2002/44/EC: {e.
 #
 # Figures
 # -------
-# The seat and the floor under it in three axes, and the roll of chassis, axle and cabin:
+# The seat and the floor under it in three axes (:func:`~tractor_ride.plots.figure_three_axis`):
 
-plots.save(plots.figure_three_axis(res), out / "three_axis.png")
-plots.save(plots.figure_roll(res), out / "roll.png")
+fig = plots.figure_three_axis(res)
+fig.savefig(out / "three_axis.png")
+
+# %%
+# and the roll of chassis, axle and cabin (:func:`~tractor_ride.plots.figure_roll`):
+
+fig = plots.figure_roll(res)
+fig.savefig(out / "roll.png")

@@ -19,10 +19,12 @@ import pytest
 import tractor_ride as tr
 from tractor_ride import _core, limits, studies
 from tractor_ride.errors import (BudgetError, ClusterError, ModelError, ParameterError,
-                                 StudyError, TractorRideError, UnitError)
+                                 PlausibilityWarning, StudyError, TractorRideError, UnitError)
 
 ROAD = tr.road.iso8608("C", length=10.0, seed=1)
-SHORT = dict(duration=1.0, fs=100.0)
+#: 3 s at 200 Hz: at 2 m/s both axles leave the flat lead-in (a run that does not is refused or
+#: warned, tractor_ride.plausibility), and 200 Hz is above the 178 Hz of the Wk weighting
+SHORT = dict(duration=3.0, fs=200.0)
 
 
 @pytest.fixture
@@ -46,8 +48,10 @@ def no_run(monkeypatch):
 def test_speed_accepts_quantities_in_its_range(speed, expected):
     # the reference: the unit's definition (1 km/h = 1/3.6 m/s)
     assert limits.speed(speed) == pytest.approx(expected, rel=1e-15)
+    # long enough for both axles to reach the road at that speed (4.5 m of travel)
+    v = expected if not isinstance(speed, float) or speed < 10 else 2.0
     res = tr.simulate(None, ROAD, speed if not isinstance(speed, float) or speed < 10 else 2.0,
-                      case="II", **SHORT)
+                      case="II", duration=4.5 / v, fs=200.0)
     assert res.meta["speed"] == pytest.approx(expected if not isinstance(speed, float)
                                               or speed < 10 else 2.0)
 
@@ -157,14 +161,17 @@ def test_rate_and_duration(no_run, kw, name):
 
 
 def test_rate_and_duration_with_units():
-    res = tr.simulate(None, ROAD, "7.2 km/h", case="I", duration="0.02 min", fs="0.1 kHz")
+    with pytest.warns(PlausibilityWarning) as seen:  # 1.2 s at 100 Hz: the run warns twice
+        res = tr.simulate(None, ROAD, "7.2 km/h", case="I", duration="0.02 min", fs="0.1 kHz")
+    said = " ".join(str(w.message) for w in seen)
+    assert "fs = 100 Hz is below 179 Hz" in said and "rear wheel" in said
     assert res.meta["fs"] == 100.0 and res.time[-1] == pytest.approx(1.2)
     assert res.meta["speed"] == pytest.approx(2.0)
 
 
 def test_the_budget_can_be_raised_and_covers_a_batch(monkeypatch, no_run):
     monkeypatch.setenv("TRACTOR_RIDE_OUTPUT_BUDGET", "1 MB")
-    # 1 s at 100 Hz: 101 samples x 54 columns x 8 bytes = 43.6 kB per run: 30 runs exceed 1 MB
+    # 3 s at 200 Hz: 601 samples x 54 columns x 8 bytes = 260 kB per run: 30 runs exceed 1 MB
     with pytest.raises(BudgetError, match="30 runs"):
         tr.simulate_many([None] * 30, ROAD, 2.0, **SHORT)
     monkeypatch.setenv("TRACTOR_RIDE_OUTPUT_BUDGET", "lots")

@@ -90,3 +90,10 @@ def simulate_many(models: Sequence[CoreModel], dt: float, front: npt.NDArray[np.
                   states: bool = True, front_right: npt.NDArray[np.float64] | None = None,
                   rear_right: npt.NDArray[np.float64] | None = None
                   ) -> list[dict | tuple[str, float, str]]: ...
+
+def profile_spline(x: npt.NDArray[np.float64], z: npt.NDArray[np.float64],
+                   s: npt.NDArray[np.float64], integral: bool = False
+                   ) -> npt.NDArray[np.float64]:
+    """The cubic spline through (x [m], strictly increasing; z [m]) with zero end slopes, at the
+    distances s [m] clamped to [x[0], x[-1]]; with ``integral`` its antiderivative from x[0]
+    [m^2]. ValueError for unequal lengths, fewer than 2 points or x not increasing."""

@@ -126,7 +126,7 @@ _SPECS = [
     _s("cabin.rear_mount_y", "b_mr", 0.50, "length", "assumed",
        "lateral distance of each rear silent block from the centre plane (spatial model)"),
     _s("cabin.front_mount_lateral_stiffness", "k_cf,y", 5e5, "stiffness", "assumed",
-       "lateral stiffness of the two front silent blocks together (spatial model); not in the paper; half their vertical stiffness (rubber is softer in shear than in compression); cabin lateral-roll modes 4-10 Hz"),
+       "lateral stiffness of the two front silent blocks together (spatial model); not in the paper; half their vertical stiffness (rubber is softer in shear than in compression); with both pairs at half the vertical the cabin's two lateral-roll modes on the blocks are at 6.7 and 11.9 Hz (docs/model.md section 15)"),
     _s("cabin.front_mount_lateral_damping", "c_cf,y", 2550.0, "damping", "assumed",
        "lateral damping of the two front silent blocks together (spatial model); the vertical blocks' ratio c/k = 5 ms", 0.0, INF, False),
     _s("cabin.rear_mount_lateral_stiffness", "k_cr,y", 5e5, "stiffness", "assumed",

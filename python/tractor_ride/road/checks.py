@@ -2,9 +2,10 @@
 
 :func:`check_plausible` applies the rules "road roughness" and "road slope" of
 :data:`tractor_ride.plausibility.RULES` to a :class:`~tractor_ride.road.Profile` (each strip of a
-:class:`~tractor_ride.road.Track`): its ISO 8608 roughness Gd(n0) fitted by
-:func:`~tractor_ride.road.estimate_iso8608` must not exceed the upper limit of class H, and no
-slope between two of its points may exceed :data:`~tractor_ride.plausibility.ROAD_SLOPE_MAX`.
+:class:`~tractor_ride.road.Track`): its ISO 8608 roughness Gd(n0), estimated from the variance
+of its elevation increments over 1 m (:func:`roughness`), must not exceed
+:data:`~tractor_ride.plausibility.ROAD_GD_MAX`, and no slope between two of its points may exceed
+:data:`~tractor_ride.plausibility.ROAD_SLOPE_MAX`.
 A profile in mm read as metres fails both (its roughness is 10^6 and its slopes 10^3 times the
 road's); the message says so when the profile scaled by 1/1000 would pass. The runs apply it
 before any work (:func:`tractor_ride.simulate` and the studies), ``tractor-ride road inspect``
@@ -13,16 +14,57 @@ reports it.
 
 from __future__ import annotations
 
+import math
 import weakref
 
 import numpy as np
 
 from ..errors import RoadError
 from ..plausibility import ROAD_GD_MAX, ROAD_SLOPE_MAX
-from .iso8608 import estimate_iso8608
 from .profile import Profile, Track
 
-__all__ = ["RoadFigures", "road_figures", "check_plausible"]
+__all__ = ["RoadFigures", "roughness", "road_figures", "check_plausible"]
+
+#: Spatial frequency of reference n0 of ISO 8608 [cycles/m].
+_N0 = 0.1
+
+
+def roughness(distance, elevation, lag: float = 1.0) -> float | None:
+    """ISO 8608 roughness Gd(n0) of a profile from its elevation increments (structure function).
+
+    For the displacement PSD ``Gd(n) = Gd(n0) (n/n0)^-2`` of ISO 8608 (waviness 2) the variance
+    of the increments over a lag L inside the band (1/n_max << L << 1/n_min) is
+
+        D(L) = E[(z(x + L) - z(x))^2] = 2 int Gd(n) (1 - cos 2 pi n L) dn = 2 pi^2 n0^2 Gd(n0) L,
+
+    so ``Gd(n0) = D(L) / (2 pi^2 n0^2 L)``. The mean increment (a constant grade) is removed.
+    Needs numpy only (no spectral estimate): the plausibility check runs before every run and
+    must not cost the import of scipy.signal. Within 20 % of the one-third-octave fit of
+    :func:`~tractor_ride.road.estimate_iso8608` on generated roads of classes A-H
+    (tests/test_plausibility.py); meant for a bound, not a classification.
+
+    Parameters
+    ----------
+    distance, elevation : array_like
+        The profile's points [m], distance increasing.
+    lag : float
+        Lag L [m]; at least twice the median point spacing is used.
+
+    Returns
+    -------
+    float or None
+        Gd(n0) [m^3], or None for a profile shorter than four lags.
+    """
+    x, z = np.asarray(distance, dtype=float), np.asarray(elevation, dtype=float)
+    if x.size < 2:
+        return None
+    lag = max(float(lag), 2.0 * float(np.median(np.diff(x))))
+    if x[-1] - x[0] < 4.0 * lag:
+        return None
+    s = np.arange(x[0], x[-1] - lag, lag / 4.0)
+    d = np.interp(s + lag, x, z) - np.interp(s, x, z)
+    d -= d.mean()
+    return float(np.mean(d * d) / (2.0 * math.pi ** 2 * _N0 ** 2 * lag))
 
 # figures of the profiles checked, kept as long as the profile lives (a study checks one road
 # for every run)
@@ -39,8 +81,8 @@ class RoadFigures:
     max_slope : float
         Largest ``|dz/dx|`` between neighbouring points [-].
     gd_n0 : float or None
-        ISO 8608 roughness Gd(n0) fitted to the profile [m^3]; None when the profile is too short
-        or too coarse for a fit (fewer than 3 one-third-octave bands).
+        ISO 8608 roughness Gd(n0) of the profile [m^3] (:func:`roughness`); None when the profile
+        is shorter than four lags.
     """
 
     __slots__ = ("name", "max_slope", "gd_n0")
@@ -63,11 +105,7 @@ class RoadFigures:
 def _figures(profile: Profile, name: str) -> RoadFigures:
     x, z = np.asarray(profile.distance), np.asarray(profile.elevation)
     slope = float(np.max(np.abs(np.diff(z) / np.diff(x)))) if x.size > 1 else 0.0
-    try:
-        gd = float(estimate_iso8608(profile).gd_n0) if profile.length > 0 else None
-    except RoadError:
-        gd = None
-    return RoadFigures(name, slope, gd)
+    return RoadFigures(name, slope, roughness(x, z))
 
 
 def road_figures(road: Profile) -> list[RoadFigures]:
