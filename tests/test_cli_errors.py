@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 
 from tractor_ride import cli
 
-SHORT = ["--road", "iso8608:C:10:1", "--duration", "1", "--fs", "100"]
+SHORT = ["--road", "iso8608:C:10:1", "--duration", "3", "--fs", "200"]  # both axles on the road, fs above Wk's 179 Hz
 
 
 def run(*argv):

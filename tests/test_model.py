@@ -223,7 +223,7 @@ def test_result_object():
     with pytest.raises(ModelError, match="available"):
         res.channel("no_such_channel")
     # case I has neither strut nor implement channels
-    res1 = tr.simulate(None, road, 2.0, case="I", duration=1.0, fs=100.0)
+    res1 = tr.simulate(None, road, 2.0, case="I", duration=2.5, fs=100.0)
     assert "strut_force" not in res1.channels and "implement_acc_z" not in res1.channels
 
 
@@ -327,9 +327,9 @@ def test_valve9_open_caps_the_explicit_step_at_the_transfer_stability_limit():
 
     road = tr.road.iso8608("C", length=6.0, seed=4)
     explicit = tr.SolverOptions(method="dopri5")
-    closed = tr.simulate(None, road, 2.0, valve9="closed", duration=1.0, fs=50.0)
-    opened = tr.simulate(None, road, 2.0, valve9="open", duration=1.0, fs=50.0, solver=explicit)
-    imex = tr.simulate(None, road, 2.0, valve9="open", duration=1.0, fs=50.0)
+    closed = tr.simulate(None, road, 2.0, valve9="closed", duration=2.5, fs=50.0)
+    opened = tr.simulate(None, road, 2.0, valve9="open", duration=2.5, fs=50.0, solver=explicit)
+    imex = tr.simulate(None, road, 2.0, valve9="open", duration=2.5, fs=50.0)
     # the default picks the explicit method with valve 9 closed and the IMEX one when open,
     # which treats the transfer implicitly and needs no cap
     assert closed.meta["solver"]["method"] == "dopri5" and closed.meta["solver"]["rtol"] == 1e-5

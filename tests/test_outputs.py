@@ -68,7 +68,7 @@ def test_states_off_and_selection_errors():
         tr.simulate(None, ROAD, 3.0, case="I", duration=1.0, channels=["seat_acc_z", "strut_force"])
     with pytest.raises(ModelError, match="empty selection"):
         tr.simulate(None, ROAD, 3.0, duration=1.0, channels=[])
-    assert tr.channels_of("I") == [c for c in tr.CHANNELS if c in tr.simulate(None, ROAD, 3.0, case="I", duration=0.5).channels]
+    assert tr.channels_of("I") == [c for c in tr.CHANNELS if c in tr.simulate(None, ROAD, 3.0, case="I", duration=1.5).channels]
 
 
 def test_simulate_many_records_the_selection():

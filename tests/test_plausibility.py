@@ -14,7 +14,7 @@ from tractor_ride import plausibility
 from tractor_ride.comfort.weighting import FREQUENCY_RANGES, check_rate, lowest_rate, weight, weighting_response
 from tractor_ride.errors import ParameterError, PlausibilityWarning, RoadError
 from tractor_ride.params import SCHEMA, load_params
-from tractor_ride.road.checks import check_plausible, road_figures
+from tractor_ride.road.checks import check_plausible, road_figures, roughness
 from tractor_ride.road.iso8608 import CLASS_LIMITS
 
 
@@ -82,6 +82,35 @@ def test_a_road_in_millimetres_is_refused_asking_for_the_unit():
     assert road_figures(five)[0].gd_n0 is None
     with pytest.raises(RoadError, match="slope 45.*is the unit mm"):
         check_plausible(five)
+
+
+def _increment_variance(gd_n0, lag, n_min, n_max):
+    """E[(z(x + L) - z(x))^2] [m^2] of a band-limited ISO 8608 road of waviness 2: the
+    structure function 2 int Gd(n0) (n0/n)^2 (1 - cos 2 pi n L) dn over the generator's band,
+    by quadrature (the reference of roughness(), which assumes the band is unbounded)."""
+    from scipy.integrate import quad
+
+    f = lambda n: 2 * gd_n0 * (0.1 / n) ** 2 * (1 - math.cos(2 * math.pi * n * lag))  # noqa: E731
+    return quad(f, n_min, n_max, limit=400)[0]
+
+
+@pytest.mark.parametrize("road_class", list("ACEH"))
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_roughness_from_increments_against_the_structure_function(road_class, seed):
+    gd = float(np.sqrt(CLASS_LIMITS[road_class][0] * CLASS_LIMITS[road_class][1])) \
+        if CLASS_LIMITS[road_class][0] > 0 else CLASS_LIMITS[road_class][1] / 2
+    p = tr.road.iso8608(gd_n0=gd, length=400, seed=seed)
+    got = roughness(p.distance, p.elevation)
+    # the band-limited road's increments: what the estimate reads as Gd(n0) ...
+    band = _increment_variance(gd, 1.0, 0.011, 2.83) / (2 * math.pi ** 2 * 0.1 ** 2 * 1.0)
+    assert 0.94 < band / gd < 0.97  # (the band's edges take 3-6 % of the unbounded value)
+    # ... within the scatter of one 400 m realisation (the harmonic generator draws phases, not
+    # amplitudes, so the increments' variance scatters little: measured 0.994-1.002)
+    assert got == pytest.approx(band, rel=0.02)
+    # a profile in mm: a million times rougher
+    assert roughness(p.distance, 1000 * p.elevation) == pytest.approx(1e6 * got, rel=1e-9)
+    # too short for four lags: no estimate
+    assert roughness([0.0, 1.0, 2.0, 3.0], [0.0, 0.01, 0.0, 0.01]) is None
 
 
 @pytest.mark.parametrize("road_class", list("ABCDEFGH"))

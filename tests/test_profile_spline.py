@@ -45,6 +45,8 @@ def test_beyond_the_ends_the_profile_is_flat():
     out = _core.profile_spline(x, z, np.array([x[0] - 5.0, x[-1] + 5.0]))
     np.testing.assert_array_equal(out, [z[0], z[-1]])
     total = _core.profile_spline(x, z, np.array([x[-1]]), True)[0]
+    # the integral is clamped to [x[0], x[-1]] (the caller adds the flat road's part,
+    # road/wheels.py _road_function)
     ints = _core.profile_spline(x, z, np.array([x[0] - 5.0, x[-1] + 5.0]), True)
     np.testing.assert_array_equal(ints, [0.0, total])
 

@@ -15,7 +15,7 @@ import tractor_ride as tr
 from tractor_ride import cli, provenance
 from tractor_ride.errors import ParameterError
 
-SHORT = ["--road", "iso8608:C:10:1", "--duration", "1", "--fs", "100"]
+SHORT = ["--road", "iso8608:C:10:1", "--duration", "3", "--fs", "200"]  # both axles on the road, fs above Wk's 179 Hz
 
 
 def run(capsys, *argv):
@@ -29,12 +29,12 @@ def test_simulate_records_its_inputs_in_meta(tmp_path):
     road.to_csv(tmp_path / "road.csv")
     road = tr.road.load_profile(tmp_path / "road.csv")
     p = tr.default_params().replace(**{"strut.accumulator_a_volume": "0.6 L"})
-    res = tr.simulate(p, road, "7.2 km/h", case="IV", valve9="3 mm", duration=1.0, fs=100.0)
+    res = tr.simulate(p, road, "7.2 km/h", case="IV", valve9="3 mm", duration=2.5, fs=100.0)
     m = res.meta
     assert m["params"] == p.replace(**{"strut.valve9_area": "3 mm"})  # valve 9 in the set
     assert m["speed"] == pytest.approx(2.0) and m["case"] == "IV"
     assert m["valve9"] == "3 mm" and m["valve9_area"] == pytest.approx(np.pi * 0.003 ** 2 / 4)
-    assert m["fs"] == 100.0 and m["duration"] == pytest.approx(1.0)
+    assert m["fs"] == 100.0 and m["duration"] == pytest.approx(2.5)
     assert m["version"].startswith(tr.__version__) and m["created"].endswith("Z")
     assert m["solver"]["method"] in ("dopri5", "ark4") and m["solver"]["rtol"] > 0
     info = m["road_info"]
@@ -78,7 +78,7 @@ def test_every_out_holds_a_manifest_that_loads_and_one_table_format(capsys, tmp_
     assert manifest["command"] == "simulate" and manifest["version"].startswith(tr.__version__)
     assert manifest["argv"][0] == "simulate" and manifest["created"].endswith("Z")
     assert inputs["valve9"] == "3 mm" and inputs["case"] == "IV" and inputs["speed"] == 2.0
-    assert inputs["fs"] == 100.0 and inputs["duration"] == 1.0
+    assert inputs["fs"] == 200.0 and inputs["duration"] == 3.0
     assert len(inputs["road"]["sha256"]) == 64 and inputs["road"]["generator"]["road_class"] == "C"
     assert inputs["solver"]["used"]["rtol"] > 0
     assert set(manifest["files"]) == {"simulate_response.csv", "simulate_metrics.csv"}
@@ -101,7 +101,7 @@ def test_format_parquet_writes_parquet_only(capsys, tmp_path):
     assert sorted(p.name for p in tmp_path.glob("simulate_*")) == [
         "simulate_manifest.toml", "simulate_metrics.parquet", "simulate_response.parquet"]
     df = pd.read_parquet(tmp_path / "simulate_response.parquet")
-    assert len(df) == 101
+    assert len(df) == 601  # 3 s at 200 Hz
     code, _, err = run(capsys, "simulate", *SHORT, "--format", "xlsx", "--out", tmp_path)
     assert code == 2 and "--format" in err
 

@@ -66,7 +66,7 @@ def test_every_combination_of_readings_runs():
     for combo in itertools.product(*choices.values()):
         for v9 in ("closed", "open"):
             p = tr.default_params().replace(**dict(zip(choices, combo)))
-            c = tr.simulate(p, road, 2.0, case="IV", valve9=v9, duration=1.0, channels=tr.metric_channels("IV"),
+            c = tr.simulate(p, road, 2.0, case="IV", valve9=v9, duration=2.5, channels=tr.metric_channels("IV"),
                             states=False, solver=tr.SolverOptions(accuracy="metrics")).comfort()
             assert all(math.isfinite(v) for v in c.values()), (combo, v9)
             n += 1

@@ -23,8 +23,8 @@ from tractor_ride.errors import OutputError, StoreError
 from tractor_ride.studies.store import Store
 
 ROAD = tr.road.iso8608("C", length=10.0, seed=1)
-SHORT = dict(duration=1.0, fs=100.0)
-CLI_SHORT = ["--road", "iso8608:C:10:1", "--duration", "1", "--fs", "100", "--no-figures"]
+SHORT = dict(duration=5.0, fs=200.0)  # both axles on the road, fs above Wk's 179 Hz
+CLI_SHORT = ["--road", "iso8608:C:10:1", "--duration", "5", "--fs", "200", "--no-figures"]
 
 
 def run(capsys, *argv):
@@ -87,7 +87,7 @@ def test_a_bad_store_is_reported_with_its_path_and_left_alone(tmp_path, capsys, 
     line = one_line(err)
     assert str(path) in line and what in line
     code, _, err = run(capsys, "report", "--sweep", path, "--road", "iso8608:C:10:1",
-                       "--duration", "1", "--fs", "100", "--out", tmp_path / "r")
+                       "--duration", "3", "--fs", "200", "--out", tmp_path / "r")
     assert code == 1 and str(path) in one_line(err)
     assert digest(path) == before
 
@@ -130,7 +130,7 @@ RUNNER = textwrap.dedent("""
     road = tr.road.iso8608("C", length=10.0, seed=1)
     res = tr.studies.sweep(None, road, 2.0, vary={"strut.accumulator_a_volume": [
         f"{0.3 + 0.05 * i:.2f} L" for i in range(12)]}, valve9="closed", store=sys.argv[1],
-        duration=4.0, fs=100.0, chunk=1, jobs=1)
+        duration=4.0, fs=200.0, chunk=1, jobs=1)
     print(json.dumps({**res.meta["runs"], "ok": int((res.table.status == "ok").sum())}))
 """)
 

@@ -32,11 +32,12 @@ __all__ = ["Rule", "RULES", "TYRE_LOAD_FACTOR", "ROAD_SLOPE_MAX", "ROAD_GD_MAX",
 TYRE_LOAD_FACTOR = 4.0
 #: Steepest slope of a road profile between two of its points [-] (rise over run) a run takes.
 ROAD_SLOPE_MAX = 10.0
-#: Largest roughness Gd(n0) [m^3] fitted to a road that a run takes: one class beyond ISO 8608
+#: Largest roughness Gd(n0) [m^3] of a road that a run takes, estimated from the variance of
+#: its elevation increments over 1 m (tr.road.checks.roughness): one class beyond ISO 8608
 #: class H, 4 times its upper limit of 524 288e-6 m^3 (ISO 8608:2016 Table 1: the class
-#: geometric mean 262 144e-6 m^3 times 2). The fit of one realisation scatters by 10-20 %
-#: about its roughness (tests/test_road.py), so a road of class H's upper limit passes; a
-#: profile in mm read as metres is 10^6 times rougher.
+#: geometric mean 262 144e-6 m^3 times 2). The estimate reads a generated road 3-6 % low (the
+#: band's edges) and a measured one within the scatter of a spectral fit (10-20 %), so a road
+#: at class H's upper limit passes; a profile in mm read as metres is 10^6 times rougher.
 ROAD_GD_MAX = 4 * 524288e-6
 #: A channel whose RMS is at most this fraction of the largest RMS of the channels it is
 #: judged with carries no motion: it is round-off [-] (:func:`is_motionless`).
@@ -85,9 +86,9 @@ RULES: tuple[Rule, ...] = (
     Rule("road roughness", "a road profile's ISO 8608 roughness Gd(n0)",
          f"Gd(n0) <= {ROAD_GD_MAX:.4g} m^3, one class (a factor 4) beyond the upper limit of "
          f"class H", "refuse",
-         "ISO 8608 classes end at H; the class beyond it leaves room for the 10-20 % scatter of "
-         "a fit; a profile in mm read as metres is a million times rougher (class D becomes "
-         "'class H' in the fit)",
+         "ISO 8608 classes end at H; the class beyond it leaves room for the scatter of the "
+         "estimate from the elevation increments over 1 m; a profile in mm read as metres "
+         "is a million times rougher (class D becomes beyond class H)",
          "tr.simulate, tr.simulate_many and the studies (Profile, Track); tractor-ride road inspect"),
     Rule("road slope", "the steepest slope of a road profile between two of its points",
          f"|dz/dx| <= {ROAD_SLOPE_MAX:g}", "refuse",

@@ -13,6 +13,9 @@ pub struct ClampedSpline {
     coef: Vec<[f64; 4]>,
     /// Antiderivative at x_i (0 at x_0).
     cum: Vec<f64>,
+    /// The last point's elevation, returned as given at and beyond x_n (the last cubic's value
+    /// at its end differs from it by round-off).
+    z_end: f64,
 }
 
 impl ClampedSpline {
@@ -72,7 +75,7 @@ impl ClampedSpline {
             let area = hi * (z[i] + hi * (c1 / 2.0 + hi * (c2 / 3.0 + hi * c3 / 4.0)));
             cum.push(cum[i] + area);
         }
-        Some(ClampedSpline { x: x.to_vec(), coef, cum })
+        Some(ClampedSpline { x: x.to_vec(), coef, cum, z_end: z[n - 1] })
     }
 
     /// The interval of s (clamped to the ends) and t = s - x_i.
@@ -84,9 +87,14 @@ impl ClampedSpline {
         (i, s - self.x[i])
     }
 
-    /// Elevation [m] at s [m]; beyond the ends the end elevation (the road is flat there).
+    /// Elevation [m] at s [m]; at and beyond the ends exactly the end elevation (the road is
+    /// flat there).
     #[inline]
     pub fn eval(&self, s: f64) -> f64 {
+        let n = self.x.len();
+        if s >= self.x[n - 1] {
+            return self.z_end;
+        }
         let (i, t) = self.locate(s);
         let [c0, c1, c2, c3] = self.coef[i];
         c0 + t * (c1 + t * (c2 + t * c3))
@@ -96,6 +104,10 @@ impl ClampedSpline {
     /// that is 0 at x_0; beyond the ends the caller adds the flat road's part).
     #[inline]
     pub fn integral(&self, s: f64) -> f64 {
+        let n = self.x.len();
+        if s >= self.x[n - 1] {
+            return self.cum[n - 1];
+        }
         let (i, t) = self.locate(s);
         let [c0, c1, c2, c3] = self.coef[i];
         self.cum[i] + t * (c0 + t * (c1 / 2.0 + t * (c2 / 3.0 + t * c3 / 4.0)))
@@ -119,7 +131,9 @@ mod tests {
             assert!((sp.integral(s) - (s * s * s - s * s * s * s / 2.0)).abs() < 1e-14, "{s}");
         }
         assert_eq!(sp.eval(-1.0), 0.0);
-        assert!((sp.eval(2.0) - 1.0).abs() < 1e-15);
+        assert_eq!(sp.eval(1.0), z[5]);
+        assert_eq!(sp.eval(2.0), z[5]);
+        assert_eq!(sp.integral(3.0), sp.integral(1.0));
     }
 
     #[test]

@@ -20,7 +20,10 @@ def three_axis_tables(res, daily_duration: float = 8 * 3600.0):
     Parameters
     ----------
     res : tractor_ride.Response
-        A spatial run (``seat_acc_x/y/z``, ``cabin_floor_acc_x/y/z``).
+        A spatial run: the readings of accelerometers on the seat pad and the cabin floor
+        (``seat_pad_acc_x/y/z``, ``cabin_floor_sensor_acc_x/y/z``, as ``Response.comfort()``
+        takes them), or the inertial ``seat_acc_x/y/z``, ``cabin_floor_acc_x/y/z`` of a run
+        that did not record those.
     daily_duration : float
         Daily exposure time the run stands for [s].
 
@@ -33,7 +36,10 @@ def three_axis_tables(res, daily_duration: float = 8 * 3600.0):
 
     from ..comfort import AXIS_FACTORS, AXIS_WEIGHTINGS, seat_exposure
 
-    e = seat_exposure(res.channels, res.fs, daily_duration=daily_duration)
+    pad = all(f"seat_pad_acc_{ax}" in res.channels for ax in "xyz")
+    e = seat_exposure(res.channels, res.fs, daily_duration=daily_duration,
+                      seat="seat_pad" if pad else "seat",
+                      floor="cabin_floor_sensor" if pad else "cabin_floor")
     m = e.metrics
     k = AXIS_FACTORS["health", "seat"]
     rows = []
@@ -65,7 +71,9 @@ def _spatial_section(rep, res, daily_duration=8 * 3600.0):
                 f"Case {m.get('case')} on the spatial model (roll, four wheels on the two strips of "
                 f"`{m.get('road')}`, pendulum front axle on two cylinders, cabin on four blocks, seat in "
                 f"three directions; docs/model.md sections 12-15) at {m.get('speed')} m/s for "
-                f"{res.time[-1]:.0f} s. ISO 2631-1 weights the seat's x and y by Wd and z by Wk; "
+                f"{res.time[-1]:.0f} s. The exposure is taken from what accelerometers on the seat "
+                f"pad and the cabin floor read (docs/model.md section 15). ISO 2631-1 weights "
+                f"the seat's x and y by Wd and z by Wk; "
                 f"for health each axis takes its factor k and Directive 2002/44/EC the dominant "
                 f"axis (a daily exposure of {daily_duration / 3600.0:g} h to this run's vibration).")
     per_axis, totals = three_axis_tables(res, daily_duration)

@@ -39,9 +39,11 @@ def roughness(distance, elevation, lag: float = 1.0) -> float | None:
 
     so ``Gd(n0) = D(L) / (2 pi^2 n0^2 L)``. The mean increment (a constant grade) is removed.
     Needs numpy only (no spectral estimate): the plausibility check runs before every run and
-    must not cost the import of scipy.signal. Within 20 % of the one-third-octave fit of
-    :func:`~tractor_ride.road.estimate_iso8608` on generated roads of classes A-H
-    (tests/test_plausibility.py); meant for a bound, not a classification.
+    must not cost the import of scipy.signal. On generated roads of classes A-H it reads the
+    structure function of the generator's band within 1 % (400 m; tests/test_plausibility.py),
+    3-6 % below the class value; against the one-third-octave fit of
+    :func:`~tractor_ride.road.estimate_iso8608` of one 100 m realisation within 25 %. Meant for
+    a bound, not a classification.
 
     Parameters
     ----------
