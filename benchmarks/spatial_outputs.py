@@ -2,7 +2,7 @@
 section 15, "What a run records").
 
 Times ``tr.simulate(model="spatial")`` of case IV on a class C two-strip track (100 m, seed 1) at
-2 m/s for 20 s, the minimum over ``--repeat`` runs, with every channel and the states at 500 Hz,
+2 m/s over the whole track (53 s), the minimum over ``--repeat`` runs, with every channel and the states at 500 Hz,
 with the metric channels only (what a study records) at 500 Hz and at 50 Hz. The difference
 between 500 Hz and 50 Hz is what evaluating nine outputs in ten costs: the most a lean output
 path could save.
@@ -32,13 +32,13 @@ def main(argv=None) -> int:
         "metric channels, no states, 500 Hz": dict(fs=500.0, channels=chans, states=False),
         "metric channels, no states, 50 Hz": dict(fs=50.0, channels=chans, states=False),
     }
-    tr.simulate(None, road, 2.0, model="spatial", duration=2.0, fs=500.0)  # imports, first-run cost
+    tr.simulate(None, road, 2.0, model="spatial", duration=3.0, fs=500.0)  # imports, first-run cost
     best = {}
     for name, kw in runs.items():
         times = []
         for _ in range(args.repeat):
             t0 = time.perf_counter()
-            tr.simulate(None, road, 2.0, model="spatial", duration=20.0, **kw)
+            tr.simulate(None, road, 2.0, model="spatial", **kw)
             times.append(time.perf_counter() - t0)
         best[name] = min(times)
         print(f"{name:40s} {best[name]:.3f} s")
