@@ -6,12 +6,6 @@ from __future__ import annotations
 
 import grimp
 
-#: Import circles not yet taken apart: the report's modules and the package that re-exports
-#: them (plots/report.py and report_sections.py import ``tractor_ride.plots``, which imports
-#: the report).
-KNOWN = [{"tractor_ride.plots", "tractor_ride.plots.report", "tractor_ride.plots.report_sections"}]
-
-
 def _circles(graph) -> list[set[str]]:
     """The strongly connected components of more than one module (Tarjan's algorithm)."""
     index, low, stack, on, out = {}, {}, [], set(), []
@@ -45,7 +39,7 @@ def _circles(graph) -> list[set[str]]:
 
 def test_no_module_imports_one_that_imports_it_back():
     graph = grimp.build_graph("tractor_ride", exclude_type_checking_imports=True)
-    circles = [c for c in _circles(graph) if c not in KNOWN]
+    circles = _circles(graph)
     assert not circles, [sorted(c) for c in circles]
 
 

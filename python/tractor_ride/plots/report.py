@@ -232,12 +232,12 @@ class Report:
 
 
 def _sweep_figure(table, name):
-    from .. import plots
+    from . import response as rfig, road as roadfig, study
 
     if "speed" in table.columns and table["speed"].nunique() > 1:
-        return plots.figure12(table), "Figure 12: RMS against forward speed"
-    fn = {"figure13": plots.figure13, "figure14": plots.figure14,
-          "figure15": plots.figure15}.get(str(name), plots.figure_sweep)
+        return study.figure12(table), "Figure 12: RMS against forward speed"
+    fn = {"figure13": study.figure13, "figure14": study.figure14,
+          "figure15": study.figure15}.get(str(name), study.figure_sweep)
     return fn(table), f"{name}: valve 9 closed against open"
 
 
@@ -298,7 +298,7 @@ def build_report(path, *, params, cases=None, road=None, modes=None, sweeps=None
     ParameterError
         For a ``validation`` file that does not exist or a daily exposure out of (0, 24 h].
     """
-    from .. import plots
+    from . import response as rfig, road as roadfig, study
     from .._version import __version__
     from ..comfort import metric_label
     from ..errors import ParameterError
@@ -373,10 +373,10 @@ def build_report(path, *, params, cases=None, road=None, modes=None, sweeps=None
             if key != "IV":
                 fig10 += " (case IV failed)"
             rep.section("Time histories and spectra")
-            rep.figure(plots.plot_cases(cases), "Table 2 as bars: model and paper, all cases")
-            rep.figure(plots.figure10(responses[key]),
+            rep.figure(study.plot_cases(cases), "Table 2 as bars: model and paper, all cases")
+            rep.figure(rfig.figure10(responses[key]),
                        f"Figure 10: accelerations of seat, cabin, chassis, implement ({fig10})")
-            rep.figure(plots.figure11(responses, log=True),
+            rep.figure(rfig.figure11(responses, log=True),
                        f"Figure 11: PSD of the accelerations, all cases (valve 9 {v9} in case "
                        f"IV), on log axes over the band that holds their content")
             rep.section("Solver and accuracy", _ACCURACY)
@@ -395,8 +395,8 @@ def build_report(path, *, params, cases=None, road=None, modes=None, sweeps=None
         except RoadError as exc:
             fit, fit_text = None, f"no ISO 8608 fit: {exc}"
         rep.text(f"`{road.name}`: {road.length:g} m, RMS {road.rms * 1e3:.3g} mm; {fit_text}")
-        rep.figure(plots.plot_profile(road), "Road elevation against distance")
-        rep.figure(plots.plot_profile_psd(road, fit=fit is not None),
+        rep.figure(roadfig.plot_profile(road), "Road elevation against distance")
+        rep.figure(roadfig.plot_profile_psd(road, fit=fit is not None),
                    "Road PSD against the ISO 8608 classes (log axes)")
     if modes is not None:
         rep.section("Modes of the linearised model",
@@ -409,14 +409,14 @@ def build_report(path, *, params, cases=None, road=None, modes=None, sweeps=None
         rep.table(mt, caption="Modal frequencies |lambda|/2pi and Im(lambda)/2pi of the damped "
                               "system, the undamped (K, M) eigenfrequency of the matching "
                               "shape, damping ratios")
-        rep.figure(plots.plot_modes(modes), "Mode shapes")
+        rep.figure(study.plot_modes(modes), "Mode shapes")
     for name, sweep in (sweeps or {}).items():
         table = getattr(sweep, "table", sweep)
         rep.section(f"Sweep {name}", f"{len(table)} points; {_settings_of(table)}.")
         fig, caption = _sweep_figure(table, name)
         rep.figure(fig, caption)
-        keep = plots.varied_columns(sweep) + [c for c in ("case", "valve9",) if c in table.columns]
-        keep += [c for c, *_ in plots.SWEEP_PANELS if c in table.columns]
+        keep = study.varied_columns(sweep) + [c for c in ("case", "valve9",) if c in table.columns]
+        keep += [c for c, *_ in study.SWEEP_PANELS if c in table.columns]
         keep += [c for c in ("status",) if c in table.columns]
         shown = table[list(dict.fromkeys(keep))] if keep else table
         rep.table(labelled(shown), index=False,
@@ -424,7 +424,7 @@ def build_report(path, *, params, cases=None, road=None, modes=None, sweeps=None
     if pareto is not None:
         ptable = getattr(pareto, "table", pareto)
         rep.section("Optimisation: Pareto front", _settings_of(ptable) or None)
-        rep.figure(plots.plot_pareto(pareto), "Pareto front")
+        rep.figure(study.plot_pareto(pareto), "Pareto front")
         rep.table(labelled(ptable), index=False)
     rep.section("Parameters used",
                 "All parameters in SI units; rows marked are changed from the default CF700 "

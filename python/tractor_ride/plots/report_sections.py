@@ -64,7 +64,7 @@ def three_axis_tables(res, daily_duration: float = 8 * 3600.0):
 def _spatial_section(rep, res, daily_duration=8 * 3600.0):
     """The report's section of a spatial run: the three-axis exposure, the seat and floor in
     three axes, their PSDs and the roll accelerations."""
-    from .. import plots
+    from . import spatial
 
     m = res.meta
     rep.section("Spatial model: seat vibration in three axes",
@@ -79,9 +79,9 @@ def _spatial_section(rep, res, daily_duration=8 * 3600.0):
     per_axis, totals = three_axis_tables(res, daily_duration)
     rep.table(per_axis, caption="Three-axis exposure on the seat, per axis")
     rep.table(totals, caption="Vector sums, daily exposure and limit values")
-    rep.figure(plots.figure_three_axis(res), "Seat and cabin floor in x, y and z")
-    rep.figure(plots.figure_three_axis_psd(res), "PSD of the seat and the cabin floor in three axes")
-    rep.figure(plots.figure_roll(res), "Roll accelerations of chassis, front axle and cabin")
+    rep.figure(spatial.figure_three_axis(res), "Seat and cabin floor in x, y and z")
+    rep.figure(spatial.figure_three_axis_psd(res), "PSD of the seat and the cabin floor in three axes")
+    rep.figure(spatial.figure_roll(res), "Roll accelerations of chassis, front axle and cabin")
 
 
 def ledger_section(rep: Report, result, *, calibrated=None, figures: bool = True) -> None:
