@@ -65,9 +65,11 @@ $(DOCS_STAMP): $(STAMP)
 	touch $@
 
 # the HTML site in docs/_build/html; the how-to guides (examples/) run as it builds; any
-# warning fails the build; -E rereads every source so a local build warns as a fresh one does
+# warning fails the build; -E rereads every source so a local build warns as a fresh one does;
+# then every page in headless Chromium at 1400 px: no sideways scrolling, no raw markers
 docs: $(BUILT) $(DOCS_STAMP)
 	MPLBACKEND=Agg $(VENV)/bin/sphinx-build -E -W --keep-going -q -b html docs docs/_build/html
+	$(PY) tests/site_layout.py docs/_build/html
 	@echo "documentation: docs/_build/html/index.html"
 
 clean:

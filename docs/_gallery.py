@@ -19,6 +19,7 @@ ORDER = [
     "compare_measurement.py",
     "read_report.py",
     "paper_study.py",
+    "spatial_two_tracks.py",
 ]
 
 BUILD = Path(__file__).resolve().parent / "_build" / "examples"

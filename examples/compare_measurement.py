@@ -52,7 +52,8 @@ with open(out / "measured.csv", "w", encoding="utf-8") as fh:
                delimiter=",", fmt=["%.8f", "%.7g", "%.7g"])
 
 time, measured, units = tr.spectra.load_record(out / "measured.csv", with_units=True)
-print(f"{time.size} samples at {1 / (time[1] - time[0]):g} Hz; channels {units}")
+print(f"{time.size} samples at {1 / (time[1] - time[0]):g} Hz; channels, converted to SI: "
+      + ", ".join(f"{name} [{unit}]" for name, unit in units.items()))
 
 # %%
 # The run under the same conditions
@@ -69,6 +70,15 @@ floor = tr.spectra.compare(time, measured["cabin_floor_acc_z"], res.time,
                            res["cabin_floor_acc_z"], segment=10.0, weighting="Wk",
                            unit="m/s^2")
 table = pd.DataFrame({"seat": seat.to_series(), "cabin floor": floor.to_series()})
+table.index = table.index.map({  # the summary's keys, with what they are and their units
+    "measured_rms": "RMS, measured [m/s^2]",
+    "simulated_rms": "RMS, simulated [m/s^2]",
+    "rms_difference": "RMS difference, simulated - measured [m/s^2]",
+    "rms_relative_difference": "RMS difference / measured RMS [-]",
+    "measured_peak_frequency": "PSD peak, measured [Hz]",
+    "simulated_peak_frequency": "PSD peak, simulated [Hz]",
+    "measured_weighted_rms": "Wk-weighted RMS, measured [m/s^2]",
+    "simulated_weighted_rms": "Wk-weighted RMS, simulated [m/s^2]"})
 table.to_csv(out / "comparison.csv")
 print(table.round(3).to_string())
 

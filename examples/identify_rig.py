@@ -87,7 +87,9 @@ figure_of(dropped.plot()).savefig(out / "drop.png")
 # The seat with a 75 kg mass on it stands on a shaker; the base and the mass accelerations are
 # recorded at one frequency after another (stepped sine). Synthetic: the exact steady state of
 # the seat's spring and damper at each frequency, with 2 % noise on both channels. The paper
-# averages eq. 31 over 4-8 Hz; steps outside the band are kept in the table but not averaged.
+# averages eq. 31 over 4-8 Hz; steps outside the band are kept in the table but not averaged
+# (``in_band``). One row per step: the transmissibility (amplitude ratio ``alpha`` and phase),
+# the coherence of the two channels and the stiffness and damping that step gives.
 
 k_s, c_s, m_s = true["seat.stiffness"], true["seat.damping"], 75.0
 fs_s = 500.0
@@ -104,7 +106,9 @@ for f in freqs:
 
 seat = identify.base_excitation(base_records, mass_records, fs=fs_s, mass="75 kg",
                                 band=(4, 8), target="seat")
-print(seat.to_frame().round(3).to_string())
+steps = seat.to_frame().round(3).set_index("frequency [Hz]")  # and the std of each column
+print(steps[["alpha [-]", "phase [rad]", "coherence [-]", "stiffness [N/m]",
+             "damping [N s/m]", "in_band"]].to_string())
 print(f"seat: k = {seat.stiffness:.0f} +- {seat.stiffness_std:.2g} N/m (made with {k_s:.0f}), "
       f"c = {seat.damping:.1f} +- {seat.damping_std:.2g} N s/m (made with {c_s:.0f})")
 figure_of(seat.plot()).savefig(out / "seat.png")

@@ -64,7 +64,7 @@ track = tr.road.load_track(out / "my_track.csv", detrend="linear")
 profile = tr.road.load_profile(out / "my_profile.csv")
 print(f"{track.name}: {track.length:g} m, {track.distance.size} points, "
       f"spacing {track.spacing * 1e3:.0f} mm, RMS {track.rms * 1e3:.2f} mm")
-print("units read:", track.meta["units"])
+print("units read:", ", ".join(f"{col} [{unit}]" for col, unit in track.meta["units"].items()))
 print(f"{profile.name}: {profile.length:g} m, RMS {profile.rms * 1e3:.2f} mm")
 
 # %%

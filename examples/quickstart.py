@@ -44,7 +44,9 @@ print(res)
 # statistics). Pitch is positive nose-down; tyre and element loads are totals, the ``*_dynamic_*``
 # loads are total minus static.
 
-print("seat acceleration [m/s^2], first samples:", res.channels["seat_acc_z"][:4])
+i = int(5.0 * res.fs)  # the samples from t = 5 s (the run starts at rest: the first are 0)
+print(f"seat acceleration from t = {res.time[i]:g} s, every {1e3 / res.fs:g} ms [m/s^2]:",
+      ", ".join(f"{v:.3f}" for v in res.channels["seat_acc_z"][i:i + 4]))
 print("units:", ", ".join(f"{k} {res.meta['units'][k]}" for k in (
     "seat_acc_z", "chassis_acc_pitch", "front_tyre_dynamic_load", "strut_deflection")))
 s = res.meta["solver"]

@@ -16,6 +16,7 @@ otherwise.
 import html as html_text
 import re
 import sys
+import textwrap
 from pathlib import Path
 
 import tractor_ride as tr
@@ -60,7 +61,8 @@ for part in re.split(r"<h2 id='s\d+'>", html)[1:]:
     captions = [html_text.unescape(c) for c in
                 re.findall(r"<(?:figcaption|caption)>(.*?)</(?:figcaption|caption)>", part)]
     lines.append(title)
-    lines += [f"    {c}" for c in captions]
+    lines += [textwrap.fill(c, 92, initial_indent="    ", subsequent_indent="      ")
+              for c in captions]
 (out / "sections.txt").write_text("\n".join(lines) + "\n", encoding="utf-8")
 print("\n".join(lines))
 
@@ -106,7 +108,9 @@ plots.plot_profile_psd(road)
 # most (``driver_z``) are those the seat metrics feel; the Wk weighting is largest between
 # about 4 and 12 Hz:
 
-print(modes.to_dataframe().round(3).to_string())
+table = modes.to_dataframe().round(3)
+table.index = range(1, len(table) + 1)  # mode 1, 2, ...
+print(table.to_string())
 plots.plot_modes(modes)
 
 # %%

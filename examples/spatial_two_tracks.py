@@ -32,7 +32,8 @@ out.mkdir(parents=True, exist_ok=True)
 
 road = tr.road.iso8608_two_track("D", length=60.0, seed=4, track_width=1.5)
 n = np.array([0.05, 0.1, 0.2, 0.5])
-print("coherence at", n, "cycles/m:", np.round(tr.road.isotropic_coherence(n, 1.5), 3))
+print("coherence:", ", ".join(f"{c:.3f} at {f:g}" for f, c in
+                              zip(n, tr.road.isotropic_coherence(n, 1.5))), "cycles/m")
 print(f"strips' RMS {road.strip('left').rms * 1e3:.1f} and {road.strip('right').rms * 1e3:.1f} mm, "
       f"their half-difference {np.std(road.left - road.right) / 2 * 1e3:.1f} mm")
 
@@ -86,7 +87,10 @@ print(f"A(8) = {m['a8']:.3f} m/s^2 on axis {e.dominant_axis_a8}: "
       f"{verdict(m['a8'], c.EAV_A8, c.ELV_A8, 'm/s^2')} (2002/44/EC)")
 print(f"daily VDV = {m['vdv_day']:.2f} m/s^1.75 on axis {e.dominant_axis_vdv}: "
       f"{verdict(m['vdv_day'], c.EAV_VDV, c.ELV_VDV, 'm/s^1.75')} (2002/44/EC)")
-print("as flags:", ", ".join(f"{k} {'yes' if v else 'no'}" for k, v in e.limits.items()))
+names = {"a8_action": "A(8) action value", "a8_limit": "A(8) limit value",
+         "vdv_action": "VDV action value", "vdv_limit": "VDV limit value"}
+print("e.limits, reached:", ", ".join(f"{names.get(k, k)} {'yes' if v else 'no'}"
+                                      for k, v in e.limits.items()))
 
 # %%
 # On this road the lateral and fore-aft exposures are as large as the vertical one: with its

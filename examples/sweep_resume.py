@@ -44,10 +44,16 @@ first = tr.studies.sweep(**study, progress=ProgressBar("sweep", stream=sys.stdou
 print(first)
 cols = ["strut.orifice_diameter", "valve9", "seat_wk_rms", "front_tyre_dynamic_load_rms",
         "status", "stored"]
-print(first.table[cols].to_string())
+shown = first.table[cols].assign(**{"strut.orifice_diameter":  # [m] in the table
+                                    1e3 * first.table["strut.orifice_diameter"]})
+shown.columns = ["orifice diameter [mm]", "valve 9", tr.comfort.metric_label("seat_wk_rms"),
+                 tr.comfort.metric_label("front_tyre_dynamic_load_rms"), "status", "stored"]
+print(shown.round(3).to_string())
 
 # %%
-# ``stored`` is False for every row: each run was computed in this call. A failed point (a
+# The table names its columns by key (``strut.orifice_diameter`` in m, the metrics as in
+# :meth:`~tractor_ride.response.Response.comfort`); printed here with their labels and units
+# (:func:`~tractor_ride.comfort.metric_label`). ``stored`` is False for every row: each run was computed in this call. A failed point (a
 # value out of range, a set-up without static equilibrium, a solver failure) would be a row
 # with ``status == "error"`` and its message in ``error``; the sweep goes on.
 #
@@ -90,7 +96,8 @@ from distributed import LocalCluster
 
 with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, protocol="tcp://",
                   host="127.0.0.1", dashboard_address="127.0.0.1:0") as cluster:
-    print("scheduler:", cluster.scheduler_address)
+    print(f"scheduler on {cluster.scheduler_address.rsplit(':', 1)[0]}, "
+          f"{len(cluster.workers)} workers")
     study["vary"] = {"strut.orifice_diameter": ["1.5 mm", "2.4 mm", "3.5 mm", "4 mm", "1 mm"]}
     on_dask = tr.studies.sweep(**study, cluster=cluster.scheduler_address)
     print(f"on the cluster: {int((~on_dask.table['stored']).sum())} runs computed, "

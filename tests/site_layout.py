@@ -10,11 +10,14 @@ in one headless Chromium at a 1400 px wide window, measures each with
 :data:`browser.LAYOUT_PROBE` and exits 1 listing each page where
 
 * the page scrolls sideways (its width beyond the window, or an element sticking out of it),
+  or a box holding more than one table or code block does (the article's column: the text
+  would scroll with the table),
 * a table is wider than its box and that box does not scroll it,
 * a code block or printed output is wider than its box and does not scroll,
 * the reader sees a raw ``<!-- ... -->`` or ``BEGIN/END GENERATED`` marker.
 
-A table or code block wider than the column is fine when it scrolls inside its own box.
+A table or code block wider than the column is fine when it scrolls inside its own box (a box
+that holds nothing else, such as the theme's ``div.pst-scrollable-table-container``).
 Exits 0 with one line (pages checked) when every page passes, 2 when the folder is not a
 built site or Chromium is not available.
 """
@@ -35,14 +38,32 @@ REQUIRED = ["index.html", "getting_started.html", "model.html", "validation.html
 #: Folders of the build that hold no pages of their own.
 SKIP = {"_static", "_sources", "_images", "_downloads", "_sphinx_design_static"}
 
-#: JavaScript: the code blocks (``pre``) wider than their box that neither they nor a box
-#: around them scroll.
-UNSCROLLED_PRE = r"""
-(() => [...document.body.querySelectorAll("pre")].filter(p => {
-  if (p.scrollWidth <= p.clientWidth + 1) return false;
-  for (let e = p; e && e !== document.body; e = e.parentElement)
-    if (/(auto|scroll)/.test(getComputedStyle(e).overflowX)) return false;
-  return true; }).map(p => (p.innerText || "").replace(/\s+/g, " ").trim().slice(0, 80)))()
+#: JavaScript: what scrolls sideways in a box that is not a table's or a code block's own
+#: (``column``: the article column scrolling sideways is the page scrolling sideways), and the
+#: code blocks (``pre``) wider than their box that neither they nor their own box scroll
+#: (``pre``). A box is a table's or code block's own when it holds nothing else (one child down
+#: to the ``table`` or ``pre``).
+OWN_BOXES = r"""
+(() => {
+  const text = e => (e.innerText || "").replace(/\s+/g, " ").trim().slice(0, 80);
+  const sideways = e => /(auto|scroll)/.test(getComputedStyle(e).overflowX);
+  const own = e => { for (let x = e; x; x = x.children.length === 1 ? x.children[0] : null)
+      if (x.tagName === "TABLE" || x.tagName === "PRE") return true;
+    return false; };
+  const out = {column: [], pre: []};
+  for (const e of document.body.querySelectorAll("*"))
+    if (sideways(e) && e.clientWidth > 0 && e.scrollWidth > e.clientWidth + 1 && !own(e))
+      out.column.push({tag: e.tagName.toLowerCase(), cls: String(e.className).slice(0, 60),
+                       width: e.scrollWidth, box: e.clientWidth, text: text(e)});
+  for (const p of document.body.querySelectorAll("pre")) {
+    if (p.scrollWidth <= p.clientWidth + 1) continue;
+    let ok = false;
+    for (let x = p; x && x !== document.body; x = x.parentElement) {
+      if (sideways(x)) { ok = true; break; }
+      if (x.parentElement.children.length !== 1) break; }
+    if (!ok) out.pre.push(text(p));
+  }
+  return out; })()
 """
 
 
@@ -65,7 +86,11 @@ def page_problems(browser: Browser, url: str) -> list[str]:
         if not t["scrolls"]:
             found.append(f"table {t['width']} px wide in a {t['box']} px box that does not "
                          f"scroll: {t['text']!r}")
-    for text in browser.evaluate(UNSCROLLED_PRE):
+    boxes = browser.evaluate(OWN_BOXES)
+    for e in boxes["column"][:5]:
+        found.append(f"scrolls sideways, {e['width']} px in {e['box']} px: <{e['tag']} "
+                     f"class='{e['cls']}'> {e['text']!r}")
+    for text in boxes["pre"]:
         found.append(f"code block wider than its box, not scrolling: {text!r}")
     for m in list(dict.fromkeys(lay["markers"]))[:5]:  # (one line per place)
         found.append(f"raw marker in the text: {m!r}")

@@ -23,11 +23,20 @@ def test_a_page_that_fits_and_scrolls_its_wide_boxes_passes(browser, tmp_path):
 
 
 def test_page_wide_overflow_an_unscrolled_table_or_code_block_is_flagged(browser, tmp_path):
+    """Each way a page can scroll sideways is named: past the window, in a column holding
+    more than the table, in a code block that clips."""
     table = _page(tmp_path / "table.html", f"<table><tr>{WIDE}</tr></table>")
     found = site_layout.page_problems(browser, table.as_uri())
     assert any("px wide in a 1400 px window" in f for f in found), found
     assert any("sticks out" in f and "<table" in f for f in found), found
     assert any(f.startswith("table ") and "does not scroll" in f for f in found), found
+    # the article's column scrolling the table with its text is the page scrolling sideways
+    column = _page(tmp_path / "column.html",
+                   f"<div class='article' style='overflow-x:auto'><p>text</p>"
+                   f"<div><table><tr>{WIDE}</tr></table></div></div>")
+    found = site_layout.page_problems(browser, column.as_uri())
+    assert len(found) == 1 and found[0].startswith("scrolls sideways"), found
+    assert "<div class='article'>" in found[0]
     code = _page(tmp_path / "code.html", f"<pre style='overflow:hidden'>{LONG}</pre>")
     found = site_layout.page_problems(browser, code.as_uri())
     assert found == [f"code block wider than its box, not scrolling: {LONG[:80]!r}"], found
