@@ -45,9 +45,10 @@ cases = studies.cases(params, road, 2.0, valve9="closed", **run)
 modes = tr.modes(params, case="IV", valve9="closed")
 sweep = studies.sweep(params, road, 1.21, vary={"strut.orifice_diameter": ["1.5 mm", "3 mm"]},
                       **run)
+spatial = tr.simulate(params, road, speed=2.0, case="IV", valve9="closed", model="spatial", **run)
 path = tr.report.build_report(
     out / "report.html", params=params, cases=cases, road=road, modes=modes,
-    sweeps={"orifice": sweep},
+    sweeps={"orifice": sweep}, spatial=spatial,
     inputs={"road": road.name, "speed [m/s]": 2.0, "valve 9": "closed", "duration [s]": 6.0})
 print(f"{path.name}: {path.stat().st_size / 1e6:.1f} MB")
 
@@ -80,25 +81,54 @@ print("\n".join(lines))
 # the relative difference (model - paper) / paper, and the further metrics (Wk-weighted seat
 # RMS, VDV, MTVV, crest factor, strut deflection RMS [m]) with each run's status. The paper's
 # test track is not published and the built-in track is a stand-in, so the comparison is one of
-# magnitudes and of the trends between cases, not of numbers (:doc:`/validation`). The bar
-# chart draws the same table, model against paper:
+# magnitudes and of the trends between cases, not of numbers (:doc:`/validation`).
+#
+# **Comfort and daily exposure.** For each case the driver's seat on the vertical axis: the
+# Wk-weighted RMS a_w and the reaction ISO 2631-1 Annex C.2.3 gives it, the crest factor, the
+# VDV of the run, and the daily exposure A(8) and VDV of the day for the daily exposure time
+# (``--hours``, default 8 h) with the verdict of Directive 2002/44/EC (below the action
+# value, above it, above the limit value).
+#
+# **Loads, tyre lift-off and strut travel.** Per case the static axle loads [kN], the RMS of
+# the dynamic loads [kN] and as a share of the static load, and the time each tyre carried no
+# load [s]; for case IV the largest compression and extension of the front-axle strut against
+# its free travel to each stop [mm], the share of the travel used and the stop strikes.
+#
+# **Time histories and spectra.** The Table 2 columns as bars, model against paper, then
+# Figure 10, the time histories of seat, cabin, chassis and implement for case IV, and
+# Figure 11, the PSDs of those accelerations for all four cases on log axes:
 
 plots.plot_cases(cases)
 
 # %%
-# Then Figure 10, the time histories of seat, cabin, chassis and implement for case IV, and
-# Figure 11, the PSDs of those accelerations for all four cases:
-
 plots.figure10(cases.responses["IV"])
 
 # %%
-plots.figure11(cases.responses)
+plots.figure11(cases.responses, log=True)
+
+# %%
+# **Solver and accuracy.** Per case the integration method, its tolerances, the largest
+# step, the steps accepted and rejected, the right-hand-side evaluations, the switches of the
+# force laws located (a tyre landing or lifting off, the strut reaching a stop or reversing)
+# and the wall time, with what the default tolerances cost in accuracy (:doc:`/model`,
+# section 8).
+#
+# **Spatial model: seat vibration in three axes** (with a spatial run, ``spatial=``; the
+# demo has one). The three-axis exposure of the seat per axis (weighting, a_w, factor k,
+# A(8), VDV, SEAT) and its vector sums against the limit values, then the seat and cabin
+# floor in x, y and z, their PSDs and the roll accelerations
+# (:doc:`/howto/spatial_two_tracks` goes through them). The first of those figures:
+
+plots.figure_three_axis(spatial)
 
 # %%
 # **Road.** Length, elevation RMS and the ISO 8608 fit (roughness Gd(n0) at 0.1 cycles/m,
 # waviness, class) of the road, its elevation against distance and its PSD drawn over the ISO
 # 8608 class bands A-H:
 
+plots.plot_profile(road)
+
+# %%
 plots.plot_profile_psd(road)
 
 # %%
@@ -108,7 +138,7 @@ plots.plot_profile_psd(road)
 # most (``driver_z``) are those the seat metrics feel; the Wk weighting is largest between
 # about 4 and 12 Hz:
 
-table = modes.to_dataframe().round(3)
+table = modes.to_dataframe().round(3).rename(columns={"damping ratio": "damping ratio [-]"})
 table.index = range(1, len(table) + 1)  # mode 1, 2, ...
 print(table.to_string())
 plots.plot_modes(modes)
