@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 import tractor_ride as tr
 from tractor_ride import plots
@@ -67,8 +68,6 @@ m = e.metrics
 table = {ax: {"a_w [m/s^2]": m[f"seat_{ax}_aw"], "A(8) [m/s^2]": m[f"a8_{ax}"],
               "daily VDV [m/s^1.75]": m[f"vdv_day_{ax}"], "SEAT [-]": m[f"seat_{ax}_seat"]}
          for ax in "xyz"}
-import pandas as pd  # noqa: E402
-
 df = pd.DataFrame(table).T
 df.to_csv(out / "exposure.csv")
 print(df.round(3))
