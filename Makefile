@@ -23,7 +23,7 @@ all: build
 
 # one line per stage (the commands themselves are not echoed); the first run takes about
 # 5 minutes on 2 cores (measured on a fresh clone: 5 min 13 s, of which the Rust build 2 min 42 s
-# and the study 20 s); pip is quiet, cargo shows its progress
+# and the study 20 s; the study alone 4 s on 2026-12-24); pip is quiet, cargo shows its progress
 $(STAMP): Makefile
 	@echo "[1/4] environment: $(VENV) with $$($(PYTHON) --version 2>&1)"
 	@$(PYTHON) -m venv $(VENV)
@@ -41,7 +41,7 @@ $(BUILT): $(STAMP) $(RUST_SOURCES)
 build: $(BUILT)
 
 demo: $(BUILT)
-	@echo "[4/4] study: cases I-IV at 2 m/s on synthetic-100m and the HTML report (about 20 s)"
+	@echo "[4/4] study: cases I-IV at 2 m/s on synthetic-100m, a spatial case-IV run and the HTML report (about 5 s)"
 	@$(VENV)/bin/tractor-ride demo --out out/demo
 
 test-rust:

@@ -8,6 +8,7 @@ import pytest
 
 import tractor_ride as tr
 from tractor_ride import studies
+from tractor_ride.studies.points import SPATIAL_ONLY_METRICS
 
 ROAD = tr.road.iso8608("C", length=10, seed=1)
 SHORT = dict(duration=3.0, fs=200.0)
@@ -29,6 +30,18 @@ def test_cases_table_has_the_paper_columns_and_four_rows(res):
     assert math.isnan(res.table.loc["I", "strut_deflection_rms"])
     assert res.table.loc["IV", "strut_deflection_rms"] > 0
     assert set(res.responses) == {"I", "II", "III", "IV"}
+
+
+def test_a_table_has_only_the_metrics_its_model_has(res):
+    # the planar table: no column that only the spatial model fills, none empty in all cases
+    metrics = [c for c in res.table.columns if c in studies.METRICS]
+    assert not set(metrics) & set(SPATIAL_ONLY_METRICS)
+    assert not res.table[metrics].isna().all().any()
+    # the spatial table has them, finite
+    road = tr.road.iso8608_two_track("C", length=10, seed=1)
+    sp = studies.cases(tr.default_params(), road, 2.0, cases=["IV"], model="spatial", **SHORT)
+    extra = list(SPATIAL_ONLY_METRICS)
+    assert np.isfinite(sp.table.loc["IV", extra].to_numpy(dtype=float)).all()
 
 
 def test_cases_rows_are_the_single_runs(res):

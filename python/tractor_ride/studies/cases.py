@@ -20,7 +20,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from typing import Sequence
 
-from .points import METRICS, _base_params
+from .points import METRICS, _base_params, table_metrics
 
 __all__ = ["TABLE2_COLUMNS", "CasesResult", "cases", "paper_table2"]
 
@@ -47,8 +47,10 @@ class CasesResult:
     Attributes
     ----------
     table : pandas.DataFrame
-        Indexed by case: the Table 2 columns, the further metrics of :data:`METRICS`
-        (``strut_deflection_rms`` NaN without the strut), ``status``, ``error``, ``seconds``.
+        Indexed by case: the Table 2 columns, the further metrics of :data:`METRICS` the model
+        has (:func:`~tractor_ride.studies.points.table_metrics`: the roll, lateral and
+        three-axis ones only on the spatial model; ``strut_deflection_rms`` NaN without the
+        strut), ``status``, ``error`` (empty for a case that ran), ``seconds``.
     paper : pandas.DataFrame
         The paper's Table 2 (:func:`paper_table2`).
     responses : dict of str to Response
@@ -180,7 +182,8 @@ def cases(params, road, speed, *, valve9="closed", cases: Sequence[str] = ("I", 
     rows, responses = [], {}
     for case, res, met, err, sec in out:
         extra = {k: float(v) for k, v in met.items() if k not in METRICS}
-        row = {"case": case, **{m: float(met.get(m, math.nan)) for m in METRICS}, **extra}
+        row = {"case": case, **{m: float(met.get(m, math.nan)) for m in table_metrics(model)},
+               **extra}
         row.update(status="ok" if res is not None else "error", error=err, seconds=sec)
         rows.append(row)
         if res is not None:

@@ -32,7 +32,7 @@ from ..errors import ParameterError
 from ..params import SCHEMA, Params, default_params, load_params
 from ..units import scalar, to_si
 
-__all__ = ["LINKED", "Linked", "METRICS", "STUDY_VARIABLES", "points", "resolve",
+__all__ = ["LINKED", "Linked", "METRICS", "SPATIAL_ONLY_METRICS", "table_metrics", "STUDY_VARIABLES", "points", "resolve",
            "resolve_point", "Resolved", "grid", "check_name", "check_axes", "check_points",
            "si_value", "valve9_area", "valve9_diameter"]
 
@@ -50,6 +50,16 @@ METRICS: tuple[str, ...] = (
 # (``strut_deflection_rms`` only with the strut (case IV), ``implement_acc_z_rms`` only with the
 # implement (III, IV): NaN in a table otherwise. Figure 12 shows the cabin and the implement.
 # The last thirteen only on the spatial model: Response.comfort(), docs/model.md section 15.)
+
+#: The metrics of :data:`METRICS` only the spatial model has (roll, lateral, three-axis).
+SPATIAL_ONLY_METRICS: tuple[str, ...] = METRICS[METRICS.index("seat_acc_x_rms"):]
+
+
+def table_metrics(model: str = "planar") -> tuple[str, ...]:
+    """The metric columns of a study table on ``model``: :data:`METRICS` without the spatial
+    model's own on the planar model (they would be empty there)."""
+    return METRICS if model == "spatial" else tuple(m for m in METRICS
+                                                    if m not in SPATIAL_ONLY_METRICS)
 
 STUDY_VARIABLES = ("speed", "case", "valve9")
 

@@ -24,7 +24,7 @@ from ..units import scalar
 from .executor import Settings, Task, check_cluster, chunked, get_executor
 from .keys import _settings_key, inputs_hash, road_hash
 from .points import (METRICS, STUDY_VARIABLES, _as_list, _base_params, _point_row, check_axes,
-                     check_points, points, resolve_point, si_value)
+                     check_points, points, resolve_point, si_value, table_metrics)
 from .store import Store, _utc, package_version
 
 __all__ = ["SweepResult", "sweep", "run_points", "study_definition"]
@@ -286,9 +286,9 @@ def _table(records: Sequence[Mapping], varied: Sequence[str], metrics: Sequence[
                                                                "hash", "stored"])
 
 
-def _check_metrics(metrics) -> list[str]:
+def _check_metrics(metrics, model="planar") -> list[str]:
     if metrics is None:
-        return list(METRICS)
+        return list(table_metrics(model))
     metrics = _as_list(metrics)
     bad = [m for m in metrics if m not in METRICS]
     if bad:
@@ -329,7 +329,8 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
         Figures 13-15 do). None (default) keeps ``strut.valve9_area`` of ``params``: one
         point per value of ``vary``. A ``"valve9"`` vary name takes its place.
     metrics : list of str, optional
-        Metric columns of the table (default all of :data:`METRICS`; all are always stored).
+        Metric columns of the table (default all of :data:`METRICS` the model has:
+        :func:`~tractor_ride.studies.points.table_metrics`; all are always stored).
     store : str, path or Store, optional
         SQLite store: finished runs are committed as they finish; runs already in it (same
         inputs hash) are not recomputed. Several studies may share a store (their common
@@ -387,7 +388,7 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
     if vary is None:
         vary = {}
     road = _check_road(road)
-    mets = _check_metrics(metrics)
+    mets = _check_metrics(metrics, model)
     valve9 = None if (isinstance(vary, Mapping) and "valve9" in vary) else valve9
     pts = points(vary, mode=mode, speed=speed, case=case, valve9=valve9)
     if isinstance(vary, Mapping):
