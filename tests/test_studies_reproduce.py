@@ -341,6 +341,7 @@ def test_fit_markdown_every_reading_a_column():
                             {"evaluations": 10, "seconds": 1.0, "reading": name})
             for name, v, err in (("default", rg.high, 0.2), ("friction=paper", rg.default, 0.1))}
     md = fit_markdown(fits)
-    assert "`default`" in md and "`friction=paper`" in md
+    assert "| fit under default |" in md and "| fit under friction = paper |" in md
+    assert "| default value |" in md  # the parameter's default, apart from the default reading's fit
     assert f"{rg.high:.4g} *" in md  # at its bound, marked
     assert "smallest error: `friction=paper`" in md

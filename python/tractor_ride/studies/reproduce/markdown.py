@@ -32,6 +32,13 @@ def _cell(v, digits: int = 4) -> str:
     return str(v).replace("|", "\\|").replace("\n", " ")
 
 
+def _spaced(reading: str) -> str:
+    """A reading's name with spaces around ``=`` and ``+``, so that a table cell or header
+    can wrap (``strut_static=paper+friction=paper`` -> ``strut_static = paper + friction =
+    paper``)."""
+    return reading.replace("+", " + ").replace("=", " = ")
+
+
 def md_table(df, columns=None, headers=None, digits: int = 4) -> str:
     """A DataFrame (its columns, or ``columns``) as a Markdown pipe table; a ``|`` in a header
     or a cell is escaped (``\\|``), as GitHub's tables and the report's renderer read it."""
@@ -138,12 +145,13 @@ def fit_markdown(fits: dict, ranges=None, best: str | None = None) -> str:
         u = ranges[k].to_unit(v)
         return f"{v:.4g}" + (" *" if min(abs(u), abs(1 - u)) < 0.02 else "")
 
-    vals = pd.DataFrame([{"name": k, "unit": ranges[k].unit, "low": ranges[k].low,
-                          "high": ranges[k].high, "default": ranges[k].default,
-                          **{f"`{r}`": cell(k, f.values.get(k)) for r, f in fits.items()}}
+    vals = pd.DataFrame([{"parameter": k, "unit": ranges[k].unit, "low": ranges[k].low,
+                          "high": ranges[k].high, "default value": ranges[k].default,
+                          **{f"fit under {_spaced(r)}": cell(k, f.values.get(k))
+                             for r, f in fits.items()}}
                          for k in names])
     out.append(f"Fitted values under each reading (the best fit, the smallest error: `{best}`, "
-               "shipped; `*` within 2 % of a bound):")
+               "shipped; `*` within 2 % of a bound; each value in the row's unit):")
     out.append(md_table(vals))
     return "\n\n".join(out)
 
@@ -207,15 +215,21 @@ def ledger_markdown(result, *, calibrated=None, fit=None, level: int = 3,
     out += [f"{h} Readings",
             f"Best combination: `{result.best}` (the most rows held; ties to fewer readings, "
             "then the smaller Table 2 error).",
-            md_table(s, ["reading", "overrides", HOLDS, FAILS, NOT_JUDGED, NOT_JUDGEABLE,
-                         "median_abs_log10", "failed_runs"])]
+            md_table(s.assign(reading=[_spaced(r) for r in s["reading"]]),
+                     ["reading", "overrides", HOLDS, FAILS, NOT_JUDGED, NOT_JUDGEABLE,
+                      "median_abs_log10", "failed_runs"],
+                     headers=["reading", "overrides [-]", "rows held [-]", "rows not held [-]",
+                              "rows not judged [-]", "rows not judgeable [-]",
+                              "Table 2: median |log10(model/paper)| [-]",
+                              "failed runs [-]"])]
     mat = result.readings
     if mat.shape[1] > 1:
         diff = mat[mat.nunique(axis=1) > 1]
         if len(diff):
-            out += ["Rows whose result differs between readings:",
-                    md_table(diff.reset_index().map(lambda v: v if v not in (HOLDS, FAILS)
-                                                    else ("yes" if v == HOLDS else "no")))]
+            dt = diff.reset_index().map(lambda v: v if v not in (HOLDS, FAILS)
+                                        else ("yes" if v == HOLDS else "no"))
+            out += ["Rows whose result differs between readings (yes: the row holds):",
+                    md_table(dt, headers=[_spaced(str(c)) for c in dt.columns])]
     rob = result.robustness
     cols = ["id", "statement", "judged on", "rule", "model", "result", "paper's Table 2"]
     led = t.reset_index().copy()

@@ -329,27 +329,56 @@ _UNIT_SUFFIXES = (("_kN_per_m", "kN/m"), ("_mm", "mm"), ("_MPa", "MPa"), ("_Hz",
 
 
 def _header(name: str) -> str:
-    """A column header with its unit in brackets (``travel_min_mm`` -> ``travel min [mm]``)."""
-    from ...comfort import METRIC_UNITS
+    """A column header with its unit in brackets (``travel_min_mm`` -> ``travel min [mm]``,
+    ``seat_wk_rms`` -> ``seat a_w (Wk) [m/s^2]``)."""
+    from ...comfort import metric_info, metric_label
 
     for suffix, unit in _UNIT_SUFFIXES:
         if name.endswith(suffix):
             return f"{name[:-len(suffix)].replace('_', ' ')}{' share' if unit == '-' else ''} [{unit}]"
-    if name in METRIC_UNITS:
-        return f"`{name}` [{METRIC_UNITS[name]}]"
+    if metric_info(name) is not None:
+        return metric_label(name)
     if name.startswith("Fx_"):
-        return f"`{name}` [N]"
+        return f"{name[3:]} longitudinal tyre force RMS [N]".replace("_rms ", " ")
     if name == "cabin_over_chassis":
         return "cabin over chassis [-]"
     return name
+
+
+#: The column groups of the measurements' run tables (one table each, the condition first):
+#: the strut; the tyres; the spectra and the cabin; the rest are the metrics.
+_GROUPS = (("the strut", ("stop_share", "travel_min_mm", "travel_max_mm", "deflection_rms_mm",
+                          "gas_force_rms_N", "orifice_force_rms_N", "stop_force_rms_N",
+                          "p1_min_MPa", "rest_mm")),
+           ("the tyres", ("front_liftoff_share", "rear_liftoff_share", "front_pull_share",
+                          "Fx_front_rms", "Fx_rear_rms", "static_front_load_N",
+                          "static_rear_load_N")),
+           ("spectra and cabin", ("peak_seat_acc_z_Hz", "peak_chassis_acc_z_Hz",
+                                  "mount_deflection_rms_mm", "cabin_over_chassis", "cabin_x_m")))
+
+
+def _grouped_tables(table, first: str, digits: int) -> list[str]:
+    """``table`` (its index the conditions) as one Markdown table per column group of
+    :data:`_GROUPS` and one of the remaining columns (the metrics), each headed by its group."""
+    from .markdown import md_table
+
+    t = table.reset_index().rename(columns={"index": first})
+    t = t.rename(columns={t.columns[0]: first})
+    left = [c for c in t.columns if c != first]
+    out = []
+    for title, cols in (*_GROUPS, ("the metrics", None)):
+        take = [c for c in left if (cols is None or c in cols)]
+        left = [c for c in left if c not in take]
+        if take and not t[take].isna().all().all():
+            out.append(f"*{title.capitalize()}:*\n\n"
+                       + md_table(t[[first, *take]].rename(columns=_header), digits=digits))
+    return out
 
 
 def explain_markdown(found: dict) -> str:
     """The measurements of :func:`explain` as Markdown tables."""
     from .markdown import md_table
 
-    runs = found["runs"].reset_index().rename(columns={"index": "condition"})
-    runs = runs.rename(columns=_header)
     strut = found["strut"].reset_index().rename(columns={"index": "strut at rest"})
     strut = strut.rename(columns=_header)
     parts = ["Runs over the stand-in track under the default readings (the conditions of the "
@@ -361,13 +390,12 @@ def explain_markdown(found: dict) -> str:
              "tyre is off the ground, PSD peaks, silent-block deflection RMS, the cabin's "
              "vertical acceleration RMS over that of the chassis point under it, longitudinal "
              "tyre force RMS, the static tyre loads and the metrics.",
-             md_table(runs, digits=3)]
+             *_grouped_tables(found["runs"], "condition", 3)]
     rd = found.get("readings")
     if rd is not None and len(rd):
-        rt = rd.reset_index().rename(columns={"index": "reading: condition"})
         parts += ["The same under each reading alone (`rest` the strut's compression at rest; "
                   "`front pull share` the share of the run the front tyre pulls, which only the "
-                  "linear tyre can):", md_table(rt.rename(columns=_header), digits=3)]
+                  "linear tyre can):", *_grouped_tables(rd, "reading: condition", 3)]
     parts += ["The strut at rest (p, V of each accumulator; `rest` its compression at rest, "
               "`stop force` the bump stop's part of its load; the rates of the gas spring with "
               "valve 9 closed and open, and that of the setting, with the stop's stiffness "
