@@ -7,6 +7,8 @@
 //!   (`elements/tyre.rs`), the linear spring-damper of the silent blocks and the seat
 //!   (`spring.rs`), the lift rod (`lift.rs`), the hydropneumatic strut (`elements/strut/`:
 //!   orifices, gas, seal friction, stops, implicit stages); they know nothing of any assembly;
+//! - [`control`]: the laws of a semi-active damper (skyhook, groundhook, hybrid, ADD) and the
+//!   sensors a controller reads;
 //! - [`fourbar`]: the exact kinematics of the three-point hitch;
 //! - [`config`]: parameters by name in SI units, the case switches;
 //! - [`model`]: the planar assembly of the bodies and the elements: `model/kinematics.rs`
@@ -23,6 +25,7 @@
 
 pub mod assembly;
 pub mod config;
+pub mod control;
 pub mod elements;
 pub mod fourbar;
 pub mod linalg;

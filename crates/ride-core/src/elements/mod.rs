@@ -14,9 +14,12 @@
 //!   the lift rod);
 //! - [`lift`]: the lift rod, an axial spring-damper between two points;
 //! - [`strut`]: the hydropneumatic front-axle strut (orifices, gas, seal friction, stops,
-//!   implicit stages).
+//!   implicit stages);
+//! - [`valve`]: a proportional valve, the flow area of an orifice following a command through a
+//!   first-order lag and a dead time (the controlled valves of issue 22).
 
 pub mod lift;
 pub mod spring;
 pub mod strut;
 pub mod tyre;
+pub mod valve;
