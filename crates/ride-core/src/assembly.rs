@@ -71,4 +71,28 @@ pub trait RideModel: Sync {
     fn outputs_lean(&self, t: f64, y: &[f64], qdd: &[f64], road: &Self::Road, lock: Option<u32>, implement: bool, out: &mut [f64]) -> Result<(), ModelError>;
     /// Every channel at (t, y) with the generalised accelerations `qdd` given.
     fn outputs_all(&self, t: f64, y: &[f64], qdd: &[f64], road: &Self::Road, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError>;
+
+    // -- control of the strut's valves (issue 22; crate::control, simulate::run_controlled) --
+
+    /// Number of hydraulic circuits whose valves 5 and 7 can be controlled: 0 without the front
+    /// suspension, 1 for the planar strut, 2 for the spatial model's cylinders.
+    fn n_circuits(&self) -> usize;
+    /// The circuit `j`'s strut parameters as the assembly uses them now (its orifices).
+    fn circuit_params(&self, j: usize) -> crate::elements::strut::StrutParams;
+    /// The assembly with proportional valves 5 and 7 of flow areas `areas[j] = (A_5, A_7)` [m^2]
+    /// (the planar strut's areas) in series with each circuit j's orifices; None without the
+    /// front suspension or with the orifice losses off.
+    fn with_valves(&self, areas: &[(f64, f64)]) -> Option<Self>
+    where
+        Self: Sized;
+    /// The linear damping [N s/m] circuit j gives at the strut extension rate `v_rel` [m/s] with
+    /// valves 5 and 7 of areas `a5`, `a7` [m^2] (the planar strut's) in series with its
+    /// orifices, valve 9 closed: the orifice law's coefficient of each path
+    /// (`control::laws::orifice_damping`), as the planar strut's (a spatial cylinder's over its
+    /// share 1/2), so that the laws' gains mean the same in both assemblies.
+    fn circuit_damping(&self, j: usize, a5: f64, a7: f64, v_rel: f64) -> f64;
+    /// The signals of circuit j's strut at (t, y): the absolute vertical velocities [m/s] of its
+    /// top (chassis) and bottom (axle) ends and its extension rate; the acceleration is left 0
+    /// (the control loop differentiates the velocity).
+    fn strut_signals(&self, y: &[f64], out: &mut [crate::control::laws::Signals]);
 }

@@ -192,6 +192,20 @@ impl std::fmt::Display for ConfigError {
     }
 }
 
+/// The oil and the orifice law of the strut: density [kg/m^3], discharge coefficient [-],
+/// kinematic viscosity [m^2/s], transition Reynolds number [-], the paper's path factor on the
+/// resistances of valves 5+6 and 7+8 (4 with valve 9 open under reading.orifice = "paper", else
+/// 1) and whether the orifice losses are on.
+#[derive(Clone, Copy, Debug)]
+pub struct Fluid {
+    pub rho: f64,
+    pub cd: f64,
+    pub nu: f64,
+    pub re_t: f64,
+    pub path: f64,
+    pub losses: bool,
+}
+
 /// Every quantity the model needs, in SI units, with the derived geometry.
 #[derive(Clone, Debug)]
 pub struct Config {
@@ -236,6 +250,9 @@ pub struct Config {
     pub k_l: f64,
     pub c_l: f64,
     pub strut: StrutParams,
+    /// The oil and orifice law the strut's orifice resistances were built from: the controlled
+    /// valves' resistances are built from it too ([`StrutParams::with_valves`]).
+    pub fluid: Fluid,
     // geometry in the chassis frame (origin chassis CG, x forward, z up)
     /// Ground points under the hubs at the design pose (the contacts stay under the hubs:
     /// [`crate::model::kinematics::Frame::below`]).
@@ -443,6 +460,7 @@ impl Config {
             k_l: p("hitch.lift_stiffness")?,
             c_l: damp("hitch.lift_damping")?,
             strut,
+            fluid: Fluid { rho, cd, nu, re_t, path, losses },
             p_front_contact: [l_f, -h_b],
             p_rear_contact: [-l_r, -h_b],
             p_front_hub: [l_f, r_f - h_b],

@@ -11,6 +11,8 @@ use std::cell::Cell;
 use rayon::prelude::*;
 
 pub use crate::assembly::{ModelError, RideModel};
+use crate::control::laws::Signals;
+use crate::elements::valve::{DeadTime, ProportionalValve};
 use crate::solver::{integrate, Method, OdeSystem, Options, SolveError, Stats};
 
 /// An assembly driven by a road, as an ODE system. It logs the regime of the non-smooth
@@ -341,6 +343,23 @@ pub fn run<M: RideModel>(model: &M, road: &M::Road, o: &RunOptions) -> Result<Ru
 /// A run from the state `y0` (the static equilibrium for [`run`]).
 pub fn run_from<M: RideModel>(model: &M, road: &M::Road, o: &RunOptions, y0: &[f64]) -> Result<RunResult, SolveError> {
     let o = &resolve(model, o);
+    // one piece: the whole run with the model as it is
+    run_pieces(model, road, o, y0, |k, _t, _y| Ok(if k == 0 { Some((None, f64::INFINITY)) } else { None }))
+}
+
+/// The assembly a piece of a run integrates: the run's own or one made for the piece (a
+/// controlled run's valves).
+type Piece<M> = Option<(Option<M>, f64)>;
+
+/// A run in pieces: `piece(k, t_k, y_k)` gives, at the start t_k of piece k with the state y_k,
+/// the assembly for it (None: `model`) and its end (clipped to the run's; infinity: the run's),
+/// or None when the run is done. Every piece is integrated from its start with a fresh
+/// integrator; the outputs are the samples of the run's time base within each piece (the last
+/// piece's end included). `o` is resolved.
+fn run_pieces<M: RideModel, P>(model: &M, road: &M::Road, o: &RunOptions, y0: &[f64], mut piece: P) -> Result<RunResult, SolveError>
+where
+    P: FnMut(usize, f64, &[f64]) -> Result<Piece<M>, SolveError>,
+{
     let (ny, nq) = (model.ny(), model.nq());
     let names = model.channel_names();
     let nch = names.len();
@@ -368,17 +387,6 @@ pub fn run_from<M: RideModel>(model: &M, road: &M::Road, o: &RunOptions, y0: &[f
     t_out.extend((0..n).map(|k| k as f64 / o.fs));
     channels.resize(nsel * n, 0.0);
     states.resize(nst * n, 0.0);
-    let sys = Driven::new(model, road);
-    let opts = Options {
-        method: o.method,
-        rtol: o.rtol,
-        atol: atol_vector(model, o.atol),
-        tol_factor: tol_factors(model, o.axle_tol_factor),
-        h0: o.h,
-        h_max: effective_h_max(model, o),
-        h_min: 1e-13,
-        max_steps: o.max_steps,
-    };
     // the channels of a selection within the lean set need only the lean outputs
     let lean = model.lean_suffices(&sel);
     let implement = model.needs_implement(&sel);
@@ -401,41 +409,188 @@ pub fn run_from<M: RideModel>(model: &M, road: &M::Road, o: &RunOptions, y0: &[f
             }
         }
     };
-    // The accelerations of an output are the derivative of the dense output of the rates
-    // (docs/model.md section 8), unless the forces may have jumped within the step the output
-    // falls in: then the equations of motion are evaluated at the output. The outputs of one
-    // step come one after the other with no evaluation between them.
-    let (mut seen, mut switched) = (u64::MAX, true);
-    let stats = integrate(&sys, 0.0, y0, t_out[n - 1], &t_out, &opts, |t, y, yp| {
-        if sys.evals() != seen {
-            seen = sys.evals();
-            switched = sys.take_switched();
+    let t_end = t_out[n - 1];
+    let mut stats = Stats { h_smallest: f64::INFINITY, ..Stats::default() };
+    let (mut t, mut y) = (0.0, y0.to_vec());
+    let mut next = 0usize; // the first sample not yet recorded
+    let mut times: Vec<f64> = Vec::new();
+    for p in 0.. {
+        let Some((own, end)) = piece(p, t, &y)? else { break };
+        let m: &M = own.as_ref().unwrap_or(model);
+        let end = if end < t_end { end } else { t_end };
+        let last = end >= t_end;
+        // the samples of this piece: [t, end), the run's end with the last piece; then the
+        // piece's end itself, for the state the next piece starts from
+        let hi = if last { n } else { next + t_out[next..].partition_point(|s| *s < end) };
+        times.clear();
+        times.extend_from_slice(&t_out[next..hi]);
+        let end_is_sample = times.last() == Some(&end);
+        if !end_is_sample {
+            times.push(end);
         }
-        let (buf, st) = block[in_block * stride..(in_block + 1) * stride].split_at_mut(nch);
-        if switched {
-            model.outputs_in(t, y, road, sys.held(), buf)
-        } else if lean {
-            model.outputs_lean(t, y, &yp[nq..2 * nq], road, sys.held(), implement, buf)
-        } else {
-            model.outputs_all(t, y, &yp[nq..2 * nq], road, sys.held(), buf)
+        let n_rec = hi - next;
+        let sys = Driven::new(m, road);
+        let opts = Options {
+            method: o.method,
+            rtol: o.rtol,
+            atol: atol_vector(m, o.atol),
+            tol_factor: tol_factors(m, o.axle_tol_factor),
+            h0: o.h,
+            h_max: effective_h_max(m, o),
+            h_min: 1e-13,
+            max_steps: o.max_steps,
+        };
+        // The accelerations of an output are the derivative of the dense output of the rates
+        // (docs/model.md section 8), unless the forces may have jumped within the step the
+        // output falls in: then the equations of motion are evaluated at the output. The
+        // outputs of one step come one after the other with no evaluation between them.
+        let (mut seen, mut switched) = (u64::MAX, true);
+        let mut i = 0usize;
+        let mut y_end = Vec::new();
+        let st = integrate(&sys, t, &y, end, &times, &opts, |ts, ys, yp| {
+            if i == times.len() - 1 {
+                y_end = ys.to_vec();
+            }
+            if i >= n_rec {
+                i += 1;
+                return Ok(());
+            }
+            i += 1;
+            if sys.evals() != seen {
+                seen = sys.evals();
+                switched = sys.take_switched();
+            }
+            let (buf, stb) = block[in_block * stride..(in_block + 1) * stride].split_at_mut(nch);
+            if switched {
+                m.outputs_in(ts, ys, road, sys.held(), buf)
+            } else if lean {
+                m.outputs_lean(ts, ys, &yp[nq..2 * nq], road, sys.held(), implement, buf)
+            } else {
+                m.outputs_all(ts, ys, &yp[nq..2 * nq], road, sys.held(), buf)
+            }
+            .map_err(|e| to_solve(ts, e))?;
+            if let Some(c) = sel.iter().find(|c| !buf[**c].is_finite()) {
+                return Err(SolveError { message: format!("non-finite output {}", buf[*c]), time: ts, quantity: names[*c].into() });
+            }
+            if nst > 0 {
+                stb.copy_from_slice(ys);
+            }
+            in_block += 1;
+            if in_block == BLOCK {
+                flush(&block, BLOCK, k, &mut channels, &mut states);
+                k += BLOCK;
+                in_block = 0;
+            }
+            Ok(())
+        })?;
+        stats.n_rhs += st.n_rhs;
+        stats.n_steps += st.n_steps;
+        stats.n_accepted += st.n_accepted;
+        stats.n_rejected += st.n_rejected;
+        stats.n_switches += st.n_switches;
+        stats.h_smallest = stats.h_smallest.min(st.h_smallest);
+        stats.h_largest = stats.h_largest.max(st.h_largest);
+        next = hi;
+        (t, y) = (end, y_end);
+        if last {
+            break;
         }
-        .map_err(|e| to_solve(t, e))?;
-        if let Some(c) = sel.iter().find(|c| !buf[**c].is_finite()) {
-            return Err(SolveError { message: format!("non-finite output {}", buf[*c]), time: t, quantity: names[*c].into() });
-        }
-        if nst > 0 {
-            st.copy_from_slice(y);
-        }
-        in_block += 1;
-        if in_block == BLOCK {
-            flush(&block, BLOCK, k, &mut channels, &mut states);
-            k += BLOCK;
-            in_block = 0;
-        }
-        Ok(())
-    })?;
+    }
+    if !stats.h_smallest.is_finite() {
+        stats.h_smallest = 0.0;
+    }
     flush(&block, in_block, k, &mut channels, &mut states);
     Ok(RunResult { time: t_out, channels, channel_index: sel, names, lean_outputs: lean, states, stats, options: o.clone() })
+}
+
+/// The valves and the loop of a controlled run (docs/model.md section 16): proportional valves
+/// 5 and 7 in every circuit ([`RideModel::n_circuits`]), updated `rate` times a second.
+#[derive(Clone, Copy, Debug)]
+pub struct ControlSpec {
+    /// Control updates per second [Hz]; the command is held between updates.
+    pub rate: f64,
+    /// Valve 5 (chamber 1 - accumulator A, in series with throttle 6) and valve 7
+    /// (accumulator B - chamber 2, in series with throttle 8); areas of the planar strut.
+    pub valve5: ProportionalValve,
+    pub valve7: ProportionalValve,
+    /// Valve position (and the command before the first update) at the start [0, 1].
+    pub initial: f64,
+}
+
+/// What the controller did: per update, its time [s], the commands it issued and the valve
+/// positions at the update, each row `2 n_circuits` values (valve 5, valve 7 of circuit 0, then
+/// circuit 1), update-major.
+#[derive(Clone, Debug, Default)]
+pub struct ControlLog {
+    pub time: Vec<f64>,
+    pub commands: Vec<f64>,
+    pub positions: Vec<f64>,
+    /// The sensor signals the controller got, per update and circuit: v_body, v_axle, v_rel,
+    /// a_body.
+    pub signals: Vec<f64>,
+}
+
+/// A run whose valves 5 and 7 a controller sets: at every update t_k = k / rate the assembly's
+/// strut signals at the state ([`RideModel::strut_signals`]; the body acceleration the backward
+/// difference of the body velocity over the period, 0 at the first update) go to `controller`,
+/// which writes one command per valve (clipped to [0, 1]); each command reaches its valve after
+/// the valve's dead time (whole periods, [`DeadTime`]) and the valve follows it through its lag
+/// ([`ProportionalValve::respond`]). Over each period the run integrates the assembly with each
+/// valve's area at its mean position over the period ([`ProportionalValve::mean_position`]).
+pub fn run_controlled<M, C>(model: &M, road: &M::Road, o: &RunOptions, spec: &ControlSpec, mut controller: C) -> Result<(RunResult, ControlLog), SolveError>
+where
+    M: RideModel,
+    C: FnMut(f64, &[Signals], &mut [f64]) -> Result<(), SolveError>,
+{
+    let o = &resolve(model, o);
+    let nc = model.n_circuits();
+    let err = |message: String, quantity: &str| SolveError { message, time: 0.0, quantity: quantity.into() };
+    if nc == 0 {
+        return Err(err("a controlled run needs the front suspension (case IV or front_suspension on): there is no valve to control".into(), "control"));
+    }
+    if model.with_valves(&vec![(spec.valve5.area_max, spec.valve7.area_max); nc]).is_none() {
+        return Err(err("a controlled run needs the orifice losses on (the valves are orifices)".into(), "control"));
+    }
+    if !(spec.rate.is_finite() && spec.rate > 0.0) {
+        return Err(err(format!("control rate {} Hz must be finite and > 0", spec.rate), "control.rate"));
+    }
+    let h = 1.0 / spec.rate;
+    let valves = [spec.valve5, spec.valve7];
+    let init = ProportionalValve::clip(spec.initial);
+    let mut pos = vec![init; 2 * nc];
+    let mut lines: Vec<DeadTime> = (0..2 * nc).map(|i| DeadTime::new(DeadTime::periods(valves[i % 2].dead_time, h), init)).collect();
+    let mut sig = vec![Signals::default(); nc];
+    let mut v_prev: Option<Vec<f64>> = None;
+    let mut cmd = vec![init; 2 * nc];
+    let mut log = ControlLog::default();
+    let res = run_pieces(model, road, o, &model.initial_state(), |k, t, y| {
+        let t_k = k as f64 * h;
+        let end = (k + 1) as f64 * h;
+        model.strut_signals(y, &mut sig);
+        for (j, s) in sig.iter_mut().enumerate() {
+            s.a_body = v_prev.as_ref().map_or(0.0, |v| (s.v_body - v[j]) / h);
+        }
+        v_prev = Some(sig.iter().map(|s| s.v_body).collect());
+        controller(t, &sig, &mut cmd)?;
+        log.time.push(t_k);
+        log.positions.extend_from_slice(&pos);
+        for s in &sig {
+            log.signals.extend_from_slice(&[s.v_body, s.v_axle, s.v_rel, s.a_body]);
+        }
+        let mut areas = vec![(0.0, 0.0); nc];
+        for i in 0..2 * nc {
+            cmd[i] = ProportionalValve::clip(cmd[i]);
+            log.commands.push(cmd[i]);
+            let c = lines[i].push(cmd[i]);
+            let v = &valves[i % 2];
+            let dt = end.min(o.duration.max(t_k)) - t_k;
+            let mean = v.area(v.mean_position(pos[i], c, dt));
+            if i % 2 == 0 { areas[i / 2].0 = mean } else { areas[i / 2].1 = mean }
+            pos[i] = v.respond(pos[i], c, h);
+        }
+        Ok(Some((model.with_valves(&areas), end)))
+    })?;
+    Ok((res, log))
 }
 
 /// Run many models over one road in parallel (rayon); each result independently.

@@ -19,7 +19,9 @@ use ride_core::config::{Config, Readings, Switches};
 use ride_core::model::{Model, ModelError, CHANNELS, NY, STATE_NAMES};
 use ride_core::road::{RoadInput, Track, WheelTracks};
 use ride_core::outputs::LEAN_CHANNELS;
-use ride_core::simulate::{effective_h_max, run_from, run_many, Accuracy, RideModel, RunOptions, RunResult};
+use ride_core::control::{law_controller, laws::Law, laws::Signals, SensorSpec};
+use ride_core::elements::valve::ProportionalValve;
+use ride_core::simulate::{effective_h_max, run_controlled, run_from, run_many, Accuracy, ControlLog, ControlSpec, RideModel, RunOptions, RunResult};
 use ride_core::spatial::{self, SpatialModel, SpatialSwitches};
 use ride_core::simulate::{AXLE_TOL_ARK4, AXLE_TOL_ARK4_METRICS, AXLE_TOL_DOPRI5, AXLE_TOL_DOPRI5_METRICS, RTOL_ARK4, RTOL_ARK4_METRICS, RTOL_DOPRI5, RTOL_DOPRI5_METRICS};
 use ride_core::solver::{Method, SolveError};
@@ -244,6 +246,70 @@ fn result_dict<'py>(py: Python<'py>, r: RunResult, h_max: f64) -> PyResult<Bound
     s.set_item("atol", r.options.atol)?;
     s.set_item("axle_tol_factor", r.options.axle_tol_factor)?;
     d.set_item("stats", s)?;
+    Ok(d)
+}
+
+/// The valves and the loop of a controlled run from the binding's dict (SI): `rate`,
+/// `valve5_area_min`, `valve5_area_max`, `valve5_bandwidth`, `valve5_dead_time` and the same of
+/// `valve7_`, `initial`.
+fn control_spec(c: &HashMap<String, f64>) -> PyResult<ControlSpec> {
+    let get = |k: &str| c.get(k).copied().ok_or_else(|| PyValueError::new_err(format!("control: missing {k}")));
+    let valve = |v: &str| -> PyResult<ProportionalValve> {
+        ProportionalValve::new(get(&format!("{v}_area_min"))?, get(&format!("{v}_area_max"))?, get(&format!("{v}_bandwidth"))?, get(&format!("{v}_dead_time"))?)
+            .map_err(|e| PyValueError::new_err(format!("{v}: {}", e.0)))
+    };
+    Ok(ControlSpec { rate: get("rate")?, valve5: valve("valve5")?, valve7: valve("valve7")?, initial: get("initial")? })
+}
+
+/// A built-in law from its name and gains (N s/m; `alpha` [-]; `on_off` 0 or 1; `command` [-]).
+fn control_law(name: &str, g: &HashMap<String, f64>) -> PyResult<Law> {
+    let get = |k: &str| g.get(k).copied().ok_or_else(|| PyValueError::new_err(format!("law {name}: missing {k}")));
+    let on_off = g.get("on_off").copied().unwrap_or(0.0) != 0.0;
+    Ok(match name {
+        "passive" => Law::Passive { command: get("command")? },
+        "skyhook" => Law::Skyhook { c_sky: get("gain")?, on_off },
+        "groundhook" => Law::Groundhook { c_gnd: get("gain")?, on_off },
+        "hybrid" => Law::Hybrid { c_h: get("gain")?, alpha: get("alpha")?, on_off },
+        "add" => Law::Add,
+        _ => return Err(PyValueError::new_err(format!("unknown control law {name:?}"))),
+    })
+}
+
+fn log_dict<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, log: ControlLog) -> PyResult<()> {
+    d.set_item("control_time", log.time.into_pyarray(py))?;
+    d.set_item("control_commands", log.commands.into_pyarray(py))?;
+    d.set_item("control_positions", log.positions.into_pyarray(py))?;
+    d.set_item("control_signals", log.signals.into_pyarray(py))?;
+    Ok(())
+}
+
+/// A controlled run of one assembly: a built-in law, or the Python callable `controller(t,
+/// signals) -> commands` (signals an (n_circuits, 4) array v_body, v_axle, v_rel, a_body;
+/// commands 2 n_circuits values in [0, 1]).
+#[allow(clippy::too_many_arguments)]
+fn controlled<'py, M: RideModel>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOptions, spec: &ControlSpec, law: Law, sensors: SensorSpec, controller: Option<Py<PyAny>>) -> PyResult<Bound<'py, PyDict>> {
+    let (res, log) = match controller {
+        None => {
+            let ctl = law_controller(m, law, spec.valve5, spec.valve7, 1.0 / spec.rate, sensors);
+            py.detach(|| run_controlled(m, r, o, spec, ctl)).map_err(solve_err)?
+        }
+        Some(cb) => {
+            let nc = m.n_circuits();
+            let ctl = |t: f64, sig: &[Signals], out: &mut [f64]| -> Result<(), SolveError> {
+                let flat: Vec<f64> = sig.iter().flat_map(|s| [s.v_body, s.v_axle, s.v_rel, s.a_body]).collect();
+                let arr = flat.into_pyarray(py).reshape([nc, 4]).map_err(|e| SolveError { message: e.to_string(), time: t, quantity: "control".into() })?;
+                let got = cb.call1(py, (t, arr)).and_then(|v| v.extract::<Vec<f64>>(py)).map_err(|e| SolveError { message: format!("the controller failed: {e}"), time: t, quantity: "control".into() })?;
+                if got.len() != out.len() {
+                    return Err(SolveError { message: format!("the controller returned {} commands, expected {} (valves 5 and 7 of each of the {nc} circuits)", got.len(), out.len()), time: t, quantity: "control".into() });
+                }
+                out.copy_from_slice(&got);
+                Ok(())
+            };
+            run_controlled(m, r, o, spec, ctl).map_err(solve_err)?
+        }
+    };
+    let d = result_dict(py, res, effective_h_max(m, o))?;
+    log_dict(py, &d, log)?;
     Ok(d)
 }
 
@@ -524,6 +590,66 @@ impl CoreModel {
                 let y0 = y0.unwrap_or_else(|| m.initial_state().to_vec());
                 let res = py.detach(|| run_from(m, r, &o, &y0)).map_err(solve_err)?;
                 result_dict(py, res, effective_h_max(m, &o))
+            }
+            _ => unreachable!(),
+        }
+    }
+
+    /// A controlled run (docs/model.md section 16): `control` the valves and the loop
+    /// ([`control_spec`]), `law` a built-in law with its `gains`, or `controller` a Python
+    /// callable; `sensor_cutoff` [Hz] (infinity: none), `sensor_delay` [periods] and `noise`
+    /// (per update, circuit and signal) the sensors of a built-in law. `fixed`: the valves held
+    /// at the passive command for the whole run, integrated in one piece (no loop). Returns the
+    /// result dict with the control log.
+    #[pyo3(signature = (dt, front, rear, options, method, control, law, gains, controller=None, sensor_cutoff=f64::INFINITY, sensor_delay=0, noise=None, fixed=false, channels=None, states=true, front_right=None, rear_right=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn simulate_controlled<'py>(
+        &self,
+        py: Python<'py>,
+        dt: f64,
+        front: PyReadonlyArray1<f64>,
+        rear: PyReadonlyArray1<f64>,
+        options: HashMap<String, f64>,
+        method: &str,
+        control: HashMap<String, f64>,
+        law: &str,
+        gains: HashMap<String, f64>,
+        controller: Option<Py<PyAny>>,
+        sensor_cutoff: f64,
+        sensor_delay: usize,
+        noise: Option<PyReadonlyArray1<f64>>,
+        fixed: bool,
+        channels: Option<Vec<usize>>,
+        states: bool,
+        front_right: Option<PyReadonlyArray1<f64>>,
+        rear_right: Option<PyReadonlyArray1<f64>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let road = self.road(dt, front, rear, front_right, rear_right)?;
+        let o = recording(run_options(&options, method)?, channels, states, self.nch())?;
+        let spec = control_spec(&control)?;
+        let law = control_law(law, &gains)?;
+        let sensors = SensorSpec { cutoff: sensor_cutoff, delay: sensor_delay, noise: noise.map(|a| a.as_slice().map(|s| s.to_vec())).transpose()?.unwrap_or_default() };
+        let no_valves = || PyValueError::new_err("a controlled run needs the front suspension (case IV) with its orifice losses on");
+        match (&self.core, &road) {
+            (Core::Planar(m), Road::Planar(r)) => {
+                if fixed {
+                    let Law::Passive { command } = law else { return Err(PyValueError::new_err("fixed valves need the passive law")) };
+                    let areas = vec![(spec.valve5.area(command), spec.valve7.area(command)); m.n_circuits().max(1)];
+                    let mv = m.with_valves(&areas).ok_or_else(no_valves)?;
+                    let res = py.detach(|| run_from(&mv, r, &o, &mv.initial_state())).map_err(solve_err)?;
+                    return result_dict(py, res, effective_h_max(&mv, &o));
+                }
+                controlled(py, m, r, &o, &spec, law, sensors, controller)
+            }
+            (Core::Spatial(m), Road::Spatial(r)) => {
+                if fixed {
+                    let Law::Passive { command } = law else { return Err(PyValueError::new_err("fixed valves need the passive law")) };
+                    let areas = vec![(spec.valve5.area(command), spec.valve7.area(command)); 2];
+                    let mv = m.with_valves(&areas).ok_or_else(no_valves)?;
+                    let res = py.detach(|| run_from(&mv, r, &o, &mv.initial_state())).map_err(solve_err)?;
+                    return result_dict(py, res, effective_h_max(&mv, &o));
+                }
+                controlled(py, m, r, &o, &spec, law, sensors, controller)
             }
             _ => unreachable!(),
         }

@@ -12,3 +12,57 @@
 
 pub mod laws;
 pub mod sensor;
+
+use crate::assembly::RideModel;
+use crate::elements::valve::ProportionalValve;
+use crate::solver::SolveError;
+use laws::{command_for_damping, damping_demand, Law, Signals};
+use sensor::Sensor;
+
+/// The sensors of a built-in law: each signal through a low-pass of cut-off `cutoff` [Hz]
+/// (infinity: none), delayed by `delay` control periods, plus noise: `noise` holds, per update,
+/// circuit and signal (v_body, v_axle, v_rel, a_body), the sample to add (empty: none; the
+/// caller draws it from a seeded generator).
+#[derive(Clone, Debug, Default)]
+pub struct SensorSpec {
+    pub cutoff: f64,
+    pub delay: usize,
+    pub noise: Vec<f64>,
+}
+
+/// The controller of a built-in law for `simulate::run_controlled`: per circuit, the law's
+/// damping demand between what the valves can give at the sensed extension rate (c_min with
+/// both valves open, c_max with both at their smallest area; [`RideModel::circuit_damping`])
+/// and the one command for valves 5 and 7 that gives it ([`command_for_damping`]);
+/// [`Law::Passive`] holds its command.
+pub fn law_controller<'a, M: RideModel>(model: &'a M, law: Law, valve5: ProportionalValve, valve7: ProportionalValve, period: f64, sensors: SensorSpec) -> impl FnMut(f64, &[Signals], &mut [f64]) -> Result<(), SolveError> + 'a {
+    let nc = model.n_circuits();
+    let mut chans: Vec<Sensor> = (0..4 * nc).map(|_| Sensor::new(sensors.cutoff, period, sensors.delay)).collect();
+    let mut update = 0usize;
+    move |t, sig, out| {
+        if let Law::Passive { command } = law {
+            out.iter_mut().for_each(|c| *c = command);
+            return Ok(());
+        }
+        for (j, s) in sig.iter().enumerate().take(nc) {
+            let raw = [s.v_body, s.v_axle, s.v_rel, s.a_body];
+            let mut read = [0.0; 4];
+            for (i, r) in read.iter_mut().enumerate() {
+                let n = sensors.noise.get((update * nc + j) * 4 + i).copied().unwrap_or(0.0);
+                *r = chans[4 * j + i].read(raw[i], n);
+            }
+            let sensed = Signals { v_body: read[0], v_axle: read[1], v_rel: read[2], a_body: read[3] };
+            let c_of = |u: f64| model.circuit_damping(j, valve5.area(u), valve7.area(u), sensed.v_rel);
+            let (c_min, c_max) = (c_of(1.0), c_of(0.0));
+            let demand = damping_demand(&law, &sensed, c_min, c_max).unwrap_or(c_min);
+            let u = command_for_damping(c_of, demand);
+            if !u.is_finite() {
+                return Err(SolveError { message: format!("the law gave a command {u} for circuit {j}"), time: t, quantity: "control".into() });
+            }
+            out[2 * j] = u;
+            out[2 * j + 1] = u;
+        }
+        update += 1;
+        Ok(())
+    }
+}

@@ -4,10 +4,7 @@
 //! The command u in [0, 1] sets the area A = A_min + u (A_max - A_min) (a proportional valve's
 //! spool position is linear in its current; the area in the spool position). The valve follows
 //! the command it received a dead time T_d earlier through a first-order lag of bandwidth f_v,
-//!
-//!     tau du_v/dt = u_c(t - T_d) - u_v,    tau = 1 / (2 pi f_v),
-//!
-//! so that a held command c reached from u_v(t_0) gives the exact response
+//! `tau du_v/dt = u_c(t - T_d) - u_v` with `tau = 1 / (2 pi f_v)`, so that a held command c reached from u_v(t_0) gives the exact response
 //! u_v(t) = c + (u_v(t_0) - c) exp(-(t - t_0)/tau) ([`ProportionalValve::respond`]). A control
 //! law updates its command at a fixed rate and holds it in between (zero-order hold), so the
 //! valve's position over a run is this exponential piece by piece. The element knows nothing of

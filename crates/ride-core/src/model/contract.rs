@@ -8,6 +8,8 @@ use super::kinematics::{NQ, QZE};
 use super::outputs::{lean_suffices, needs_implement, CHANNELS};
 use super::{effective_regime, Model, ModelError, NSW, NY, STATE_NAMES, Y_C1, Y_C2, Y_VA, Y_VB, Y_Z};
 use crate::assembly::RideModel;
+use crate::control::laws::{orifice_damping, Signals};
+use crate::elements::strut::StrutParams;
 use crate::road::RoadInput;
 
 impl RideModel for Model {
@@ -97,5 +99,35 @@ impl RideModel for Model {
     #[inline]
     fn outputs_all(&self, t: f64, y: &[f64], qdd: &[f64], road: &RoadInput, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
         Model::outputs_all(self, t, y, qdd, road, lock, out)
+    }
+
+    fn n_circuits(&self) -> usize {
+        usize::from(self.cfg.sw.front_suspension)
+    }
+    fn circuit_params(&self, _j: usize) -> StrutParams {
+        self.cfg.strut
+    }
+    fn with_valves(&self, areas: &[(f64, f64)]) -> Option<Model> {
+        let f = self.cfg.fluid;
+        if !self.cfg.sw.front_suspension || !f.losses || areas.len() != 1 {
+            return None;
+        }
+        let mut m = self.clone();
+        let (a5, a7) = areas[0];
+        m.cfg.strut = self.cfg.strut.with_valves(Some(a5), Some(a7), f.rho, f.cd, f.nu, f.re_t, f.path, 1.0);
+        Some(m)
+    }
+    fn strut_signals(&self, y: &[f64], out: &mut [Signals]) {
+        if let Some(o) = out.first_mut() {
+            let k = self.kin(y);
+            let (v_body, v_axle) = (k.strut_top.v[1], k.axle.v[1]);
+            *o = Signals { v_body, v_axle, v_rel: v_body - v_axle, a_body: 0.0 };
+        }
+    }
+    fn circuit_damping(&self, _j: usize, a5: f64, a7: f64, v_rel: f64) -> f64 {
+        let f = self.cfg.fluid;
+        let k = 1.0;
+        let p = self.cfg.strut.with_valves(Some(a5), Some(a7), f.rho, f.cd, f.nu, f.re_t, f.path, k);
+        (orifice_damping(p.a1, p.r_a, p.qt_a, v_rel) + orifice_damping(p.a2, p.r_b, p.qt_b, v_rel)) / k
     }
 }

@@ -302,6 +302,7 @@ impl SpatialModel {
             }
             let cross = c.ssw.cross_connected;
             for j in 0..2 {
+                let p = &c.circuit[j]; // its orifices (the valves of a controlled run)
                 let (a1, a2) = (p.a1 * sdot[j], p.a2 * sdot[if cross { 1 - j } else { j }]);
                 // a chamber held (or, unheld, found) cavitating: the circuit's volumes decouple
                 let ch = chambers(y, lock, j);

@@ -49,6 +49,10 @@ pub struct SpatialConfig {
     pub ssw: SpatialSwitches,
     /// Each front cylinder: the planar strut scaled by 1/2.
     pub strut: StrutParams,
+    /// The orifices of each circuit (left, right): the cylinder's ([`SpatialConfig::strut`])
+    /// unless controlled valves 5 and 7 are in series with them
+    /// (`crate::assembly::RideModel::with_valves`); only the circuits' flows read them.
+    pub circuit: [StrutParams; 2],
     /// Roll (body x) and yaw (body z) inertias [kg m^2] of the chassis, the cabin and the
     /// implement, and the roll inertia of the front axle (its only inertia).
     pub i_bx: f64,
@@ -159,6 +163,7 @@ impl SpatialConfig {
         Ok(SpatialConfig {
             ssw,
             strut: c.strut.scaled(0.5),
+            circuit: [c.strut.scaled(0.5); 2],
             i_bx: p("chassis.roll_inertia")?,
             i_bz: p("chassis.yaw_inertia")?,
             i_cx: p("cabin.roll_inertia")?,

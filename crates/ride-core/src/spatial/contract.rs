@@ -8,6 +8,8 @@ use super::kinematics::{NQ, QRE, QZE};
 use super::outputs::CHANNELS;
 use super::{effective_regime, ModelError, SpatialModel, NSW, NY, STATE_NAMES, Y_C1, Y_C2, Y_VA, Y_VB, Y_Z};
 use crate::assembly::RideModel;
+use crate::control::laws::{orifice_damping, Signals};
+use crate::elements::strut::StrutParams;
 use crate::road::WheelTracks;
 
 impl RideModel for SpatialModel {
@@ -98,5 +100,37 @@ impl RideModel for SpatialModel {
     }
     fn outputs_all(&self, t: f64, y: &[f64], qdd: &[f64], road: &WheelTracks, lock: Option<u32>, out: &mut [f64]) -> Result<(), ModelError> {
         SpatialModel::outputs_with(self, t, y, qdd, road, lock, out)
+    }
+
+    fn n_circuits(&self) -> usize {
+        if self.cfg.c.sw.front_suspension { 2 } else { 0 }
+    }
+    fn circuit_params(&self, j: usize) -> StrutParams {
+        self.cfg.circuit[j]
+    }
+    fn with_valves(&self, areas: &[(f64, f64)]) -> Option<SpatialModel> {
+        let f = self.cfg.c.fluid;
+        if !self.cfg.c.sw.front_suspension || !f.losses || areas.len() != 2 {
+            return None;
+        }
+        let mut m = self.clone();
+        for (j, (a5, a7)) in areas.iter().enumerate() {
+            // each cylinder's valves are the planar valves at half scale, as its orifices are
+            m.cfg.circuit[j] = self.cfg.strut.with_valves(Some(*a5), Some(*a7), f.rho, f.cd, f.nu, f.re_t, f.path, 0.5);
+        }
+        Some(m)
+    }
+    fn strut_signals(&self, y: &[f64], out: &mut [Signals]) {
+        let k = self.kin(y);
+        for (j, o) in out.iter_mut().enumerate().take(2) {
+            let (v_body, v_axle) = (k.cyl_top[j].v[2], k.cyl_bot[j].v[2]);
+            *o = Signals { v_body, v_axle, v_rel: v_body - v_axle, a_body: 0.0 };
+        }
+    }
+    fn circuit_damping(&self, _j: usize, a5: f64, a7: f64, v_rel: f64) -> f64 {
+        let f = self.cfg.c.fluid;
+        let k = 0.5;
+        let p = self.cfg.strut.with_valves(Some(a5), Some(a7), f.rho, f.cd, f.nu, f.re_t, f.path, k);
+        (orifice_damping(p.a1, p.r_a, p.qt_a, v_rel) + orifice_damping(p.a2, p.r_b, p.qt_b, v_rel)) / k
     }
 }

@@ -144,7 +144,7 @@ impl SpatialModel {
         let p = &self.cfg.strut;
         let cross = self.cfg.ssw.cross_connected;
         let rod = |j: usize| if cross { 1 - j } else { j };
-        let circ: [Circuit; 2] = core::array::from_fn(|j| circuit(p, p.a1 * sdot[j], p.a2 * sdot[rod(j)], y[Y_VA[j]], y[Y_VB[j]], chambers(y, lock, j), q_9[j]));
+        let circ: [Circuit; 2] = core::array::from_fn(|j| circuit(&self.cfg.circuit[j], p.a1 * sdot[j], p.a2 * sdot[rod(j)], y[Y_VA[j]], y[Y_VB[j]], chambers(y, lock, j), q_9[j]));
         let cyl = core::array::from_fn(|j| {
             let stop = match lock {
                 Some(r) => held_stop(r, j),

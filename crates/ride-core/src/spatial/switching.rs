@@ -122,9 +122,9 @@ impl SpatialModel {
         if !c.c.sw.front_suspension {
             return [(-1.0, -1.0); 2];
         }
-        let p = &c.strut;
         let cross = c.ssw.cross_connected;
         core::array::from_fn(|j| {
+            let p = &c.circuit[j];
             let rod = if cross { 1 - j } else { j };
             circuit_switches_at(p, p.a1 * sdot[j], p.a2 * sdot[rod], y[Y_VA[j]], y[Y_VB[j]], y[Y_C1[j]], y[Y_C2[j]])
         })

@@ -221,6 +221,28 @@ pub fn circuit_switches_at(p: &StrutParams, a1: f64, a2: f64, v_a: f64, v_b: f64
 }
 
 impl StrutParams {
+    /// The strut with the proportional valves 5 and 7 of flow areas `area_5`, `area_7` [m^2]
+    /// in series with its orifices (valves 5+6 and 7+8 as printed become the throttles 6 and 8;
+    /// [`series`]), the valves' resistances and transition flows from the oil `rho` [kg/m^3],
+    /// `cd` [-], `nu` [m^2/s], `re_t` [-] with the path factor `path` of the orifice reading,
+    /// for a strut that is the share `k` of the planar one ([`StrutParams::scaled`]: the
+    /// spatial model's cylinders have k = 1/2, and the areas are the planar strut's). None for
+    /// an area of None (that valve absent, fully open).
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_valves(&self, area_5: Option<f64>, area_7: Option<f64>, rho: f64, cd: f64, nu: f64, re_t: f64, path: f64, k: f64) -> StrutParams {
+        let valve = |area: f64| (path * orifice_resistance(rho, cd, area) / (k * k), k * transition_flow(re_t, nu, area));
+        let mut p = *self;
+        if let Some(a) = area_5 {
+            let (r, qt) = valve(a);
+            (p.r_a, p.qt_a) = series(self.r_a, self.qt_a, r, qt);
+        }
+        if let Some(a) = area_7 {
+            let (r, qt) = valve(a);
+            (p.r_b, p.qt_b) = series(self.r_b, self.qt_b, r, qt);
+        }
+        p
+    }
+
     /// The strut scaled to carry the share `k` of the load at the same pressures: piston and
     /// rod areas, gas volumes and the transition flows times k, orifice resistances over k^2
     /// (each orifice is k of the original, as k identical copies in parallel carry the flow

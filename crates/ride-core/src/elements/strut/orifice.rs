@@ -20,6 +20,18 @@ pub fn transition_flow(re_t: f64, nu: f64, area: f64) -> f64 {
     re_t * nu * std::f64::consts::PI * d / 4.0
 }
 
+/// Two orifices in series, (R_1, q_t1) and (R_2, q_t2), as one: the drops add at the same
+/// flow, R_1 q (|q| + q_t1) + R_2 q (|q| + q_t2) = R q (|q| + q_t) with R = R_1 + R_2 and
+/// q_t = (R_1 q_t1 + R_2 q_t2) / R (exactly; (0, 0) for two lossless orifices).
+pub fn series(r1: f64, qt1: f64, r2: f64, qt2: f64) -> (f64, f64) {
+    let r = r1 + r2;
+    if r > 0.0 {
+        (r, (r1 * qt1 + r2 * qt2) / r)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
 /// Pressure drop dp = R q (|q| + q_t) [Pa] for flow q [m^3/s].
 #[inline]
 pub fn orifice_dp(r: f64, qt: f64, q: f64) -> f64 {
