@@ -43,7 +43,7 @@ _LAZY = {
     # tr.spectra and tr.report: the names they had before comfort/ and plots/ held them
     "spectra": ("comfort.spectra", None), "report": ("plots.report", None),
 }
-_SUBPACKAGES = ("errors", "units", "limits", "plausibility", "params", "road", "comfort", "identify", "provenance",
+_SUBPACKAGES = ("errors", "units", "limits", "plausibility", "params", "road", "comfort", "identify", "control", "provenance",
                 "response", "model", "linear", "studies", "plots", "cli", "progress")
 
 __all__ = ["__version__", *_errors_all, *_LAZY, *_SUBPACKAGES]

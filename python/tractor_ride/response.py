@@ -81,6 +81,9 @@ class Response:
     channels: Mapping[str, np.ndarray]
     states: Mapping[str, np.ndarray]
     meta: dict = field(default_factory=dict)
+    #: What the controller of a controlled run did (:class:`tractor_ride.control.ControlRecord`;
+    #: None for a run without control or with the valves held by ``tr.control.Passive``).
+    control: object = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.channel(name)

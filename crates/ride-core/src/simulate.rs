@@ -435,7 +435,8 @@ where
             rtol: o.rtol,
             atol: atol_vector(m, o.atol),
             tol_factor: tol_factors(m, o.axle_tol_factor),
-            h0: o.h,
+            // a piece after the first starts with the step the previous one would have taken
+            h0: if p > 0 && !(o.h > 0.0) && stats.h_next > 0.0 { stats.h_next } else { o.h },
             h_max: effective_h_max(m, o),
             h_min: 1e-13,
             max_steps: o.max_steps,
@@ -490,6 +491,7 @@ where
         stats.n_switches += st.n_switches;
         stats.h_smallest = stats.h_smallest.min(st.h_smallest);
         stats.h_largest = stats.h_largest.max(st.h_largest);
+        stats.h_next = st.h_next;
         next = hi;
         (t, y) = (end, y_end);
         if last {

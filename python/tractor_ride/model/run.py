@@ -151,7 +151,7 @@ def _solver_error(exc: RuntimeError) -> SolverError:
 def simulate(params=None, road: Profile | WheelInputs | None = None, speed: float = 2.0, *, case="IV",
              valve9=None, duration=None, fs: float = 500.0, solver: SolverOptions | None = None,
              initial_state=None, channels=None, states: bool = True, model: str = "planar",
-             **switches) -> Response:
+             control=None, **switches) -> Response:
     """Simulate a run over a road from the static equilibrium.
 
     Every input is checked before any work (:mod:`tractor_ride.limits`); numbers are SI and
@@ -196,6 +196,12 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
         Whether to record the states (default True).
     model : {"planar", "spatial"}
         The assembly (docs/model.md sections 12-15 for the spatial model).
+    control : tractor_ride.control.Control or Law, optional
+        Proportional valves 5 and 7 in series with the strut's throttles, set by a law at a
+        fixed rate (docs/model.md section 16; a law alone takes the default valves, rate and
+        sensors of :class:`~tractor_ride.control.Control`). Needs the front suspension with
+        its orifice losses; the run starts at rest (no ``initial_state``). On the spatial model
+        each cylinder's valves are controlled apart. ``res.control`` records the commands.
 
     Returns
     -------
@@ -233,18 +239,86 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     built = build(p, model=kind, case=case, valve9=valve9, speed=speed, **switches)
     inputs = _road_inputs(road, built.speed, built.params, duration, kind)
     dur = float(duration) if duration is not None else inputs.duration
+    ctl = _check_control(control, sw, initial_state)
     y0 = _initial_state(built, initial_state)
     a = _road_arrays(inputs, kind)
     extra = {k: a[k] for k in ("front_right", "rear_right") if k in a}
     t0 = _time.perf_counter()
     try:
-        raw = built.core.simulate(a["dt"], a["front"], a["rear"], _core_options(solver, fs, dur),
-                                  solver.method, y0, sel, bool(states), **extra)
+        if ctl is None:
+            raw = built.core.simulate(a["dt"], a["front"], a["rear"], _core_options(solver, fs, dur),
+                                      solver.method, y0, sel, bool(states), **extra)
+        else:
+            raw = _simulate_controlled(built, ctl, a, extra, _core_options(solver, fs, dur), solver,
+                                       dur, sel, states, kind)
     except RuntimeError as exc:
         raise _solver_error(exc) from None
     res = _to_response(raw, built, road, inputs, fs, case, solver, _time.perf_counter() - t0, valve9)
+    if ctl is not None:
+        from ..control import ControlRecord
+
+        res.meta["control"] = ctl.describe()
+        record = None if "control_time" not in raw else ControlRecord.from_core(raw, 1 if kind == "planar" else 2)
+        res = Response(time=res.time, channels=res.channels, states=res.states, meta=res.meta, control=record)
     check_loads(res.channels, res.meta["equilibrium"], stacklevel=4)
     return res
+
+
+def _check_control(control, sw, initial_state):
+    """The :class:`~tractor_ride.control.Control` of a run (a law alone takes the defaults), or
+    None; refused without the front suspension or its orifice losses, or with an initial state."""
+    if control is None:
+        return None
+    from ..control import Control, Law
+
+    ctl = control if isinstance(control, Control) else Control(law=control) \
+        if isinstance(control, Law) or callable(control) or hasattr(control, "step") else None
+    if ctl is None:
+        raise ModelError(f"control = {control!r}: a tr.control.Control, a tr.control law or a "
+                         f"controller (a callable f(t, signals))")
+    if not sw.get("front_suspension", False):
+        raise ModelError("control: the run has no front suspension, so no valve to control "
+                         "(case IV, or front_suspension=True)")
+    if not sw.get("orifice_losses", True):
+        raise ModelError("control: the valves are orifices; the run has the orifice losses off")
+    if initial_state is not None:
+        raise ModelError("control: a controlled run starts at rest; initial_state is not taken")
+    return ctl
+
+
+def _simulate_controlled(built, ctl, a, extra, options, solver, duration, sel, states, kind):
+    """The core's controlled run of ``built`` (a built-in law in the core; a controller of one's
+    own called back at every update; the passive law's valves held in one piece)."""
+    from ..control import Law, Passive
+
+    law = ctl.law
+    n_circ = 1 if kind == "planar" else 2
+    kw = dict(channels=sel, states=bool(states), **extra)
+    if isinstance(law, Passive):
+        return built.core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
+                                              ctl.core_spec(), "passive", law.gains(), fixed=True, **kw)
+    if isinstance(law, Law):
+        s = ctl.sensors
+        n_updates = int(math.ceil(duration * ctl.rate)) + 2
+        noise = s.samples(n_updates, n_circ, ctl.rate)
+        return built.core.simulate_controlled(
+            a["dt"], a["front"], a["rear"], options, solver.method, ctl.core_spec(), law.name,
+            law.gains(), sensor_cutoff=float("inf") if s.cutoff is None else s.cutoff,
+            sensor_delay=int(s.delay), noise=noise, **kw)
+    step = getattr(law, "step", None)
+    if step is not None:
+        reset = getattr(law, "reset", None)
+        if callable(reset):
+            reset()
+    call = step if step is not None else law
+
+    def controller(t, signals):
+        out = np.asarray(call(t, signals), dtype=float).ravel()
+        return out.tolist()
+
+    return built.core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
+                                          ctl.core_spec(), "passive", {"command": ctl.initial},
+                                          controller=controller, **kw)
 
 
 def _core_options(solver: SolverOptions, fs: float, duration: float) -> dict[str, float]:

@@ -246,5 +246,6 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
             h = control.reject(e, h);
         }
     }
+    stats.h_next = h;
     Ok(stats)
 }

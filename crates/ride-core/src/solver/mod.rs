@@ -148,6 +148,9 @@ pub struct Stats {
     /// [`OdeSystem::effective`] that changed counts once; sign changes that change no law do
     /// not count).
     pub n_switches: usize,
+    /// The step the adaptive method would take next [s] (the first step of an integration that
+    /// continues from the end; 0 for the fixed-step method).
+    pub h_next: f64,
 }
 
 pub(crate) fn check_finite<S: OdeSystem>(sys: &S, t: f64, v: &[f64], what: &str) -> Result<(), SolveError> {

@@ -1,0 +1,228 @@
+"""The valves, sensors and loop of a controlled run, and the record of what the controller did.
+
+:class:`Control` is what ``tr.simulate(..., control=...)`` takes: a law (a built-in
+:class:`~tractor_ride.control.laws.Law` or a controller of one's own), the proportional valves
+5 and 7 (:class:`Valve`), the control rate and the sensors (:class:`Sensors`). The equations are
+in docs/model.md section 16.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import ParameterError
+from ..units import to_si
+from .laws import Law, Passive
+
+__all__ = ["Valve", "Sensors", "Control", "ControlRecord"]
+
+
+def _positive(value, dimension, name, allow_zero=False):
+    v = to_si(value, dimension, name)
+    if not (math.isfinite(v) and (v > 0 or (allow_zero and v == 0))):
+        raise ParameterError(f"{name} = {value!r}: must be finite and {'>= 0' if allow_zero else '> 0'}")
+    return v
+
+
+@dataclass(frozen=True)
+class Valve:
+    """A proportional valve in series with its throttle (valve 5 with throttle 6, valve 7 with
+    throttle 8; the throttles are the strut's orifices ``strut.orifice_a_area``,
+    ``strut.orifice_b_area``).
+
+    The command u in [0, 1] sets the area ``area_min + u (area_max - area_min)``; the valve
+    follows its command a dead time late through a first-order lag of ``bandwidth``.
+
+    Parameters
+    ----------
+    area_min, area_max : float or str
+        Flow area at command 0 and 1 [m^2] of the planar strut (the whole axle); text with a
+        length unit is a circular orifice's diameter (``"1.2 mm"``). Default 1-20 mm^2 (1.1-5
+        mm orifices; assumed: the paper gives no valve data).
+    bandwidth : float or str
+        -3 dB frequency of the lag [Hz] (5-50 Hz typical of proportional valves; default 20).
+    dead_time : float or str
+        Delay of the response [s] >= 0, applied in whole control periods (default 0).
+    """
+
+    area_min: float | str = 1e-6
+    area_max: float | str = 20e-6
+    bandwidth: float | str = 20.0
+    dead_time: float | str = 0.0
+
+    def __post_init__(self):
+        lo = _positive(self.area_min, "area", "area_min")
+        hi = _positive(self.area_max, "area", "area_max")
+        if hi < lo:
+            raise ParameterError(f"area_max = {self.area_max!r} is below area_min = {self.area_min!r}")
+        object.__setattr__(self, "area_min", lo)
+        object.__setattr__(self, "area_max", hi)
+        object.__setattr__(self, "bandwidth", _positive(self.bandwidth, "frequency", "bandwidth"))
+        object.__setattr__(self, "dead_time", _positive(self.dead_time, "time", "dead_time", True))
+
+    def area(self, command):
+        """Flow area [m^2] at the command or position ``command`` (clipped to [0, 1])."""
+        u = np.clip(np.nan_to_num(np.asarray(command, dtype=float), nan=0.0), 0.0, 1.0)
+        return self.area_min + u * (self.area_max - self.area_min)
+
+    def respond(self, position, command, dt):
+        """The position after ``dt`` [s] from ``position`` under the held ``command``:
+        ``c + (u - c) exp(-2 pi f_v dt)`` (the lag's exact response)."""
+        c = float(np.clip(command, 0.0, 1.0))
+        return c + (position - c) * math.exp(-2 * math.pi * self.bandwidth * dt)
+
+
+@dataclass(frozen=True)
+class Sensors:
+    """The sensors a built-in law reads: each signal through a first-order low-pass, delayed by
+    whole control periods, plus seeded Gaussian noise.
+
+    Parameters
+    ----------
+    cutoff : float or str or None
+        Low-pass cut-off [Hz]; None: no filter (default 30 Hz).
+    delay : int
+        Delay [control periods] >= 0 (default 0).
+    noise : float
+        Standard deviation of the noise on the velocities [m/s]; the acceleration gets
+        ``noise`` times the control rate [m/s^2] (default 0: none).
+    seed : int
+        Seed of the noise (a run is deterministic for a seed).
+    """
+
+    cutoff: float | str | None = 30.0
+    delay: int = 0
+    noise: float = 0.0
+    seed: int = 0
+
+    def __post_init__(self):
+        if self.cutoff is not None:
+            object.__setattr__(self, "cutoff", _positive(self.cutoff, "frequency", "cutoff"))
+        if not (isinstance(self.delay, (int, np.integer)) and not isinstance(self.delay, bool) and self.delay >= 0):
+            raise ParameterError(f"delay = {self.delay!r}: a whole number of control periods >= 0")
+        object.__setattr__(self, "noise", _positive(self.noise, "velocity", "noise", True))
+        if not isinstance(self.seed, (int, np.integer)) or isinstance(self.seed, bool):
+            raise ParameterError(f"seed = {self.seed!r}: must be an integer")
+
+    def samples(self, n_updates: int, n_circuits: int, rate: float) -> np.ndarray | None:
+        """The noise of a run: per update, circuit and signal (v_body, v_axle, v_rel, a_body),
+        flattened; None without noise."""
+        if self.noise == 0.0:
+            return None
+        rng = np.random.default_rng(self.seed)
+        x = rng.standard_normal((n_updates, n_circuits, 4)) * self.noise
+        x[:, :, 3] *= rate
+        return np.ascontiguousarray(x.ravel())
+
+
+@dataclass(frozen=True)
+class Control:
+    """A controlled run's law, valves, rate and sensors.
+
+    Parameters
+    ----------
+    law : Law, callable or object with ``reset()`` and ``step(t, signals)``
+        A built-in law, or a controller of one's own: called at every update with the time
+        [s] and the signals, an array of one row per circuit (the planar strut's one, the
+        spatial model's left then right cylinder) and the columns ``v_body``, ``v_axle``,
+        ``v_rel`` [m/s] and ``a_body`` [m/s^2] (exact model signals: no sensor model), it
+        returns the commands [0, 1] of valves 5 and 7 of each circuit (2 values per circuit,
+        clipped); ``reset()`` is called before the run.
+    valve5, valve7 : Valve
+        The proportional valves (default :class:`Valve`).
+    rate : float or str
+        Control updates per second [Hz] (default 500; 200 Hz-1 kHz typical); the commands are
+        held between updates.
+    sensors : Sensors
+        What a built-in law reads (default :class:`Sensors`: 30-Hz low-pass, no delay, no noise).
+    initial : float
+        Valve position and command before the first update [0, 1] (default 1: open).
+    """
+
+    law: object = field(default_factory=Passive)
+    valve5: Valve = field(default_factory=Valve)
+    valve7: Valve = field(default_factory=Valve)
+    rate: float | str = 500.0
+    sensors: Sensors = field(default_factory=Sensors)
+    initial: float = 1.0
+
+    def __post_init__(self):
+        law = self.law
+        if not (isinstance(law, Law) or callable(law) or callable(getattr(law, "step", None))):
+            raise ParameterError(f"law = {law!r}: a tr.control law, a callable f(t, signals) or an "
+                                 f"object with reset() and step(t, signals)")
+        for name in ("valve5", "valve7"):
+            if not isinstance(getattr(self, name), Valve):
+                raise ParameterError(f"{name} = {getattr(self, name)!r}: must be a tr.control.Valve")
+        if not isinstance(self.sensors, Sensors):
+            raise ParameterError(f"sensors = {self.sensors!r}: must be a tr.control.Sensors")
+        object.__setattr__(self, "rate", _positive(self.rate, "frequency", "rate"))
+        u = to_si(self.initial, "dimensionless", "initial")
+        if not 0.0 <= u <= 1.0:
+            raise ParameterError(f"initial = {self.initial!r}: allowed [0, 1]")
+        object.__setattr__(self, "initial", u)
+
+    @property
+    def builtin(self) -> bool:
+        """Whether the law is a built-in one (run in the core) rather than the user's."""
+        return isinstance(self.law, Law)
+
+    def core_spec(self) -> dict[str, float]:
+        """The valves and the loop for the core [SI]."""
+        out = {"rate": float(self.rate), "initial": float(self.initial)}
+        for name in ("valve5", "valve7"):
+            v = getattr(self, name)
+            out.update({f"{name}_area_min": v.area_min, f"{name}_area_max": v.area_max,
+                        f"{name}_bandwidth": v.bandwidth, f"{name}_dead_time": v.dead_time})
+        return out
+
+    def describe(self) -> dict:
+        """The control as recorded in a run's ``meta["control"]``: the law's name and gains,
+        the valves, the rate and the sensors."""
+        law = self.law
+        name = law.name if isinstance(law, Law) else f"user: {getattr(law, '__qualname__', type(law).__name__)}"
+        gains = law.gains() if isinstance(law, Law) else {}
+        return {"law": name, "gains": gains, "rate": self.rate, "initial": self.initial,
+                "valve5": vars(self.valve5).copy(), "valve7": vars(self.valve7).copy(),
+                "sensors": {**vars(self.sensors),
+                            "cutoff": float("inf") if self.sensors.cutoff is None else self.sensors.cutoff}}
+
+
+@dataclass(frozen=True)
+class ControlRecord:
+    """What the controller did in a run, per control update.
+
+    Attributes
+    ----------
+    time : numpy.ndarray
+        Update times [s].
+    commands, positions : dict of str to numpy.ndarray
+        Per valve (``"valve5"``, ``"valve7"``; on the spatial model ``"valve5_left"``,
+        ``"valve7_left"``, ``"valve5_right"``, ``"valve7_right"``): the command issued and the
+        valve's position at each update [0, 1].
+    signals : dict of str to numpy.ndarray
+        The signals the controller got (``v_body``, ``v_axle``, ``v_rel`` [m/s], ``a_body``
+        [m/s^2], with the circuit's suffix on the spatial model), before any sensor model.
+    """
+
+    time: np.ndarray
+    commands: dict
+    positions: dict
+    signals: dict
+
+    @classmethod
+    def from_core(cls, raw: dict, n_circuits: int) -> ControlRecord:
+        t = np.asarray(raw["control_time"])
+        n = t.size
+        sides = [""] if n_circuits == 1 else ["_left", "_right"]
+        cmd = np.asarray(raw["control_commands"]).reshape(n, 2 * n_circuits)
+        pos = np.asarray(raw["control_positions"]).reshape(n, 2 * n_circuits)
+        sig = np.asarray(raw["control_signals"]).reshape(n, n_circuits, 4)
+        names = [f"valve{v}{s}" for s in sides for v in (5, 7)]
+        signals = {f"{k}{s}": sig[:, j, i] for j, s in enumerate(sides)
+                   for i, k in enumerate(("v_body", "v_axle", "v_rel", "a_body"))}
+        return cls(t, {k: cmd[:, i] for i, k in enumerate(names)},
+                   {k: pos[:, i] for i, k in enumerate(names)}, signals)
