@@ -67,7 +67,7 @@ def test_units_in_toml(tmp_path):
 @pytest.mark.parametrize("text,match", [
     ('[chassis]\nmas = 3000\n', "unknown parameter 'chassis.mas'.*chassis.mass"),
     ('[chassis]\nmass = "3000 m"\n', "chassis.mass.*unit 'm' is not a unit of mass"),
-    ('[chassis]\nmass = -1\n', r"chassis.mass.*out of range.*\(0, 100000\] kg"),
+    ('[chassis]\nmass = -1\n', r"chassis.mass.*out of range.*\(5, 100000\] kg"),
     ('[chassis]\nmass = nan\n', "chassis.mass.*finite"),
     ('[chassis]\nmass = true\n', "chassis.mass"),
     ('[chassis]\nmass = [1, 2]\n', "chassis.mass.*expected a number"),

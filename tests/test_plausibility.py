@@ -119,7 +119,29 @@ def test_every_iso8608_class_passes(road_class):
     gd = CLASS_LIMITS[road_class][1] * 0.99
     p = tr.road.iso8608(gd_n0=gd, length=200, seed=4)
     check_plausible(p)
-    assert plausibility.ROAD_GD_MAX == 4 * CLASS_LIMITS["H"][1]
+
+
+def test_a_road_just_beyond_the_limit_is_refused_and_one_just_within_passes():
+    # the limit on the estimate, 1.5 times class H's top: the estimate of a generated road of
+    # Gd reads the band's 0.944 Gd (test above), so a road of Gd = limit / 0.944 x 1.05 is
+    # beyond, one of Gd = limit / 0.944 x 0.95 within
+    assert plausibility.ROAD_GD_MAX == 1.5 * CLASS_LIMITS["H"][1]
+    lim = plausibility.ROAD_GD_MAX / 0.944
+    check_plausible(tr.road.iso8608(gd_n0=0.95 * lim, length=400, seed=2, dx=0.01))
+    with pytest.raises(RoadError, match="beyond class H"):
+        check_plausible(tr.road.iso8608(gd_n0=1.05 * lim, length=400, seed=2, dx=0.01))
+
+
+def test_a_smooth_road_in_mm_is_refused_and_a_finely_sampled_cleat_is_not():
+    # a class A road at 0.3 of its amplitude (Gd 1.4e-6 m^3), its file in mm: beyond class H
+    a = tr.road.iso8608("A", length=100, seed=1)
+    with pytest.raises(RoadError, match="is the unit mm"):
+        check_plausible(tr.Profile(a.distance, 300 * a.elevation, name="smooth-mm"))
+    # a 50-mm cleat sampled every 1 mm rises 50 mm over 0.1 m: slope 0.5, a road
+    x = np.arange(0, 10, 0.001)
+    cleat = tr.Profile(x, np.where((x > 5) & (x < 5.05), 0.05, 0.0), name="cleat")
+    check_plausible(cleat)
+    assert road_figures(cleat)[0].max_slope == pytest.approx(0.5, rel=1e-9)
 
 
 def test_the_shipped_tracks_pass():
@@ -150,8 +172,12 @@ def test_a_length_typed_in_mm_is_refused_naming_mm():
 
 
 def test_a_value_outside_its_plausible_band_warns_naming_the_unit():
-    with pytest.warns(PlausibilityWarning, match=r"accumulator_a_precharge = 60 .*plausible band.*60 MPa|60 bar"):
+    # 60 Pa, below a hundredth of any precharge: refused, naming the unit it probably meant
+    with pytest.raises(ParameterError, match=r"accumulator_a_precharge = 60 .*did you mean 60 bar"):
         load_params({"strut.accumulator_a_precharge": 60})
+    # 0.2 MPa: a physical value below the plausible band (0.5-20 MPa): a warning
+    with pytest.warns(PlausibilityWarning, match=r"accumulator_a_precharge = '0.2 MPa' .*plausible band"):
+        load_params({"strut.accumulator_a_precharge": "0.2 MPa"})
     with pytest.warns(PlausibilityWarning, match="chassis.mass = 50000"):
         tr.default_params().replace(**{"chassis.mass": 50000.0})
 
@@ -163,7 +189,7 @@ def test_every_default_and_every_study_range_lies_in_its_band():
             continue
         lo, hi = spec.plausible
         assert lo <= spec.default <= hi, name
-        assert lo >= spec.low or (lo == spec.low and not spec.low_open), name
+        assert lo > spec.low or (lo == spec.low and not spec.low_open), name
         assert hi <= spec.high, name
     from tractor_ride.studies.reproduce import RANGES
 
@@ -179,11 +205,28 @@ def test_every_default_and_every_study_range_lies_in_its_band():
     _no_warning(load_params, "cf700-table2-fit")
 
 
+def test_a_value_far_below_any_tractor_is_refused():
+    # the physical lower limit: a hundredth of the plausible low (a chassis of 3.7 kg, a
+    # precharge of 6 Pa meant as MPa)
+    with pytest.raises(ParameterError, match=r"chassis.mass = 3.7 .*out of range"):
+        tr.default_params().replace(**{"chassis.mass": 3.7})
+    with pytest.raises(ParameterError, match=r"accumulator_a_precharge = 6 .*did you mean 6 MPa"):
+        tr.default_params().replace(**{"strut.accumulator_a_precharge": 6})
+    # no hint of grams for a mass
+    with pytest.raises(ParameterError) as info:
+        tr.default_params().replace(**{"hitch.lower_link_mass": 5000})
+    assert "did you mean" not in str(info.value)
+
+
 def test_probable_units():
     assert plausibility.probable_units(1348, "length", (0.3, 4.0)) == ["mm"]
     assert plausibility.probable_units(6, "pressure", (0.5e6, 20e6)) == ["MPa", "bar"]
     assert plausibility.probable_units(1.3, "length", (0.3, 4.0)) == []
     assert plausibility.unit_hint(1.3, "length", (0.3, 4.0)) == ""
+    assert plausibility.probable_units(5000, "mass", (0.0, 150.0)) == []
+    # a NaN RMS is no motion of round-off: it is not reported as 0
+    assert not plausibility.is_motionless(float("nan"), 1.0)
+    assert plausibility.is_motionless(0.0, 0.0) and plausibility.is_motionless(1e-12, 1.0)
 
 
 # --- runs --------------------------------------------------------------------------------
@@ -204,6 +247,11 @@ def test_tyre_loads_of_many_times_the_static_load_warn():
         tr.simulate(None, rough, 2.0, case="I", channels=["front_tyre_load", "rear_tyre_load"], states=False)
     _no_warning(tr.simulate, None, tr.road.iso8608("C", length=60, seed=3), 2.0, case="I",
                 channels=["front_tyre_load", "rear_tyre_load"], states=False)
+    # a study records the dynamic loads only: they are judged with the static load added
+    with pytest.warns(PlausibilityWarning, match=r"front_tyre_load peaks at"):
+        tr.simulate(None, rough, 2.0, case="I", channels=["front_tyre_dynamic_load"], states=False)
+    with pytest.warns(PlausibilityWarning, match=r"tyre_load peaks at"):
+        tr.studies.sweep(None, rough, vary={"speed": [2.0]}, case="I", duration=20.0)
 
 
 def test_the_spatial_model_on_one_strip_warns_and_reports_no_noise():

@@ -39,7 +39,7 @@ def test_a_table_has_only_the_metrics_its_model_has(res):
     assert not res.table[metrics].isna().all().any()
     # the spatial table has them, finite
     road = tr.road.iso8608_two_track("C", length=10, seed=1)
-    sp = studies.cases(tr.default_params(), road, 2.0, cases=["IV"], model="spatial", **SHORT)
+    sp = studies.cases(tr.default_params(), road, 2.0, cases=["IV"], model="Spatial", **SHORT)
     extra = list(SPATIAL_ONLY_METRICS)
     assert np.isfinite(sp.table.loc["IV", extra].to_numpy(dtype=float)).all()
 

@@ -5,7 +5,7 @@ metres are read, a road profile in mm, an output rate too low for the weighting 
 run too short to reach the road. This module holds each such rule once: its limit, whether it
 refuses (a :class:`~tractor_ride.errors.TractorRideError` before any work) or warns (a
 :class:`~tractor_ride.errors.PlausibilityWarning` through :mod:`warnings`), and its reason.
-:data:`RULES` lists them all (docs: "Plausibility checks" in docs/validation.md); the entry
+:data:`RULES` lists them all (docs: "Plausibility rules" in docs/validation.md); the entry
 points that apply them are named there.
 
 The parameter bands themselves (each parameter's plausible and physical range) are in the
@@ -30,15 +30,18 @@ __all__ = ["Rule", "RULES", "TYRE_LOAD_FACTOR", "ROAD_SLOPE_MAX", "ROAD_GD_MAX",
 
 #: Peak tyre load over its static load above which a run warns [-] (:data:`RULES`).
 TYRE_LOAD_FACTOR = 4.0
-#: Steepest slope of a road profile between two of its points [-] (rise over run) a run takes.
+#: Steepest rise over run of a road profile over 0.1 m (the order of a tyre's contact length;
+#: tr.road.checks.steepest_slope) a run takes [-]: a step or cleat sampled finely is a rise over
+#: that length to a tyre, a profile in mm read as metres has slopes of order 10-100 there.
 ROAD_SLOPE_MAX = 10.0
 #: Largest roughness Gd(n0) [m^3] of a road that a run takes, estimated from the variance of
-#: its elevation increments over 1 m (tr.road.checks.roughness): one class beyond ISO 8608
-#: class H, 4 times its upper limit of 524 288e-6 m^3 (ISO 8608:2016 Table 1: the class
-#: geometric mean 262 144e-6 m^3 times 2). The estimate reads a generated road 3-6 % low (the
-#: band's edges) and a measured one within the scatter of a spectral fit (10-20 %), so a road
-#: at class H's upper limit passes; a profile in mm read as metres is 10^6 times rougher.
-ROAD_GD_MAX = 4 * 524288e-6
+#: its elevation increments over 1 m (tr.road.checks.roughness): 1.5 times the upper limit of
+#: ISO 8608 class H, 524 288e-6 m^3 (ISO 8608:2016 Table 1: the class geometric mean
+#: 262 144e-6 m^3 times 2). The estimate reads a generated road 3-6 % low (the band's edges) and
+#: a measured one within the scatter of a spectral fit (10-20 %), so a road at class H's upper
+#: limit passes; a profile in mm read as metres is 10^6 times rougher, so that of any road
+#: rougher than 0.8e-6 m^3 (20 times smoother than the middle of class A) is refused.
+ROAD_GD_MAX = 1.5 * 524288e-6
 #: A channel whose RMS is at most this fraction of the largest RMS of the channels it is
 #: judged with carries no motion: it is round-off [-] (:func:`is_motionless`).
 NO_MOTION_RATIO = 1e-9
@@ -84,27 +87,27 @@ RULES: tuple[Rule, ...] = (
          "tr.comfort.weight and every metric on it, Response.comfort(); tr.simulate warns when "
          "its fs is below the Wk rate; the command line and the studies refuse it before the runs"),
     Rule("road roughness", "a road profile's ISO 8608 roughness Gd(n0)",
-         f"Gd(n0) <= {ROAD_GD_MAX:.4g} m^3, one class (a factor 4) beyond the upper limit of "
-         f"class H", "refuse",
-         "ISO 8608 classes end at H; the class beyond it leaves room for the scatter of the "
+         f"Gd(n0) <= {ROAD_GD_MAX:.4g} m^3, 1.5 times the upper limit of class H", "refuse",
+         "ISO 8608 classes end at H; the factor 1.5 leaves room for the scatter of the "
          "estimate from the elevation increments over 1 m; a profile in mm read as metres "
          "is a million times rougher (class D becomes beyond class H)",
          "tr.simulate, tr.simulate_many and the studies (Profile, Track); tractor-ride road inspect"),
-    Rule("road slope", "the steepest slope of a road profile between two of its points",
-         f"|dz/dx| <= {ROAD_SLOPE_MAX:g}", "refuse",
-         "no tyre follows a face steeper than 10:1 (84 degrees); the model's contact point would "
-         "take it as a jump; profiles in mm have slopes of order 30-100",
+    Rule("road slope", "the steepest rise over run of a road profile over 0.1 m (a tyre's "
+                       "contact length)",
+         f"|z(x + 0.1 m) - z(x)| / 0.1 m <= {ROAD_SLOPE_MAX:g}", "refuse",
+         "no tyre climbs 1 m over 0.1 m; a step or a cleat of a test track, however finely "
+         "sampled, rises less; profiles in mm have slopes of order 10-100 over that length",
          "tr.simulate, tr.simulate_many and the studies (Profile, Track); tractor-ride road inspect"),
     Rule("parameter range", "each parameter against its physical range (schema)",
          "the physical range of tr.params.bands (e.g. chassis.front_axle_distance <= 10 m)",
          "refuse", "beyond it no tractor exists; the message names the unit the value "
                    "probably meant ('1348 m: did you mean 1348 mm?')",
-         "tr.Params, tr.load_params, every parameter file and --set"),
+         "tr.Params, tr.load_params and every parameter file (--params)"),
     Rule("parameter plausible band", "each parameter against its plausible band (schema)",
          "the plausible band of tr.params.bands (e.g. chassis.mass 500-20 000 kg)", "warn",
          "within the physical range but outside any tractor of the kind the model describes; "
          "the message names the unit the value probably meant",
-         "tr.Params, tr.load_params, every parameter file and --set"),
+         "tr.Params, tr.load_params and every parameter file (--params)"),
     Rule("reach", "a run's duration at its speed against the flat lead-in before the road",
          "duration x speed > lead-in (2 m) for the front wheel; the rear wheel, one wheelbase "
          "later, warns", "refuse",
@@ -140,6 +143,10 @@ def lowest_rate(upper_band_edge: float) -> float:
     return 2.0 * float(upper_band_edge)
 
 
+#: Dimensions whose other units are no likely slip (a tractor's masses are not typed in grams).
+_NO_HINT = frozenset({"mass", "dimensionless"})
+
+
 def probable_units(value: float, dimension: str, band: tuple[float, float]) -> list[str]:
     """The units of ``dimension`` in which the bare number ``value`` would lie in ``band``.
 
@@ -159,7 +166,7 @@ def probable_units(value: float, dimension: str, band: tuple[float, float]) -> l
         1348 as a length of 0.3-4 m), empty when none fits.
     """
     lo, hi = band
-    if not (math.isfinite(value) and value != 0):
+    if not (math.isfinite(value) and value != 0) or dimension in _NO_HINT:
         return []
     out, seen = [], set()
     for unit, factor in DIMENSIONS.get(dimension, {}).items():
@@ -184,7 +191,7 @@ def unit_hint(value: float, dimension: str, band: tuple[float, float]) -> str:
 def is_motionless(rms: float, reference: float) -> bool:
     """Whether a channel of RMS ``rms`` carries no motion beside channels whose largest RMS is
     ``reference`` (both in one unit): at most :data:`NO_MOTION_RATIO` of it, or exactly 0."""
-    return not (rms > NO_MOTION_RATIO * reference) or rms == 0.0
+    return rms == 0.0 or (math.isfinite(rms) and rms <= NO_MOTION_RATIO * reference)
 
 
 def rules_table() -> str:

@@ -131,12 +131,29 @@ def _road_arg(args, default="synthetic-100m"):
     return load_road(spec)
 
 
+#: Output folders this process created (:func:`_out`): the command line removes those left
+#: empty by a command that failed (:func:`_remove_empty_outputs`).
+CREATED: list = []
+
+
+def _remove_empty_outputs() -> None:
+    """Remove the output folders this process created that are still empty."""
+    while CREATED:
+        folder = CREATED.pop()
+        try:
+            folder.rmdir()  # only succeeds on an empty folder
+        except OSError:
+            pass
+
+
 def _out(args, name: str) -> Path:
     """The output folder, created, and checked to be writable before any work."""
     from ..errors import OutputError
 
     out = Path(args.out) if getattr(args, "out", None) else Path("out") / name
     try:
+        if not out.exists():
+            CREATED.append(out)
         out.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile(dir=out, prefix=".write-test-"):
             pass

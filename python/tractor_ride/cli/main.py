@@ -33,7 +33,7 @@ from .commands import (  # noqa: F401
     cmd_cases, cmd_identify, cmd_modes, cmd_params, cmd_road, cmd_simulate,
 )
 from .study import cmd_demo, cmd_optimise, cmd_report, cmd_sweep  # noqa: F401
-from .common import CASES, PROG, _value  # noqa: F401
+from .common import CASES, CREATED, PROG, _remove_empty_outputs, _value  # noqa: F401
 
 
 def _case(text: str) -> str:
@@ -336,12 +336,16 @@ def main(argv=None) -> int:
         sys.stderr.write(f"{PROG}: interrupted\n")
         return 130
     except UsageError as exc:
+        _remove_empty_outputs()
         sys.stderr.write(f"{PROG} {args.command}: error: {_one_line(exc)} "
                          f"(see '{PROG} {args.command} --help')\n")
         return 2
     except (TractorRideError, OSError) as exc:
+        _remove_empty_outputs()
         sys.stderr.write(f"{PROG}: error: {_one_line(exc)}\n")
         return 1
+    finally:
+        CREATED.clear()
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -145,9 +145,6 @@ def cmd_sweep(args) -> int:
         if getattr(args, key) is not None:
             kw[key] = _value(getattr(args, key))
     draw = bool(args.figures) and _drawable(kw["vary"])
-    if args.figures and not draw:
-        _note("no sweep figure: no varied parameter or speed takes two values or more "
-              "(the table is written)")
     store = out / "sweep.sqlite"
     road_obj = kw["road"]
     bar = _StudyProgress(args, args.preset or "sweep", store)
@@ -160,6 +157,9 @@ def cmd_sweep(args) -> int:
     finally:
         bar.close()
     table = res.table
+    if args.figures and not draw:
+        _note("no sweep figure: no varied parameter or speed takes two values or more "
+              "(the table is written)")
     _print_table(args, _summary_columns(res), f"sweep: {len(table)} points", index=False)
     _runs_note(args, res.meta.get("runs", {}), store)
     files = [_write_table(table, out, "sweep", fmt, index=False), store]

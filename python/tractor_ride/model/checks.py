@@ -96,20 +96,25 @@ def check_loads(channels, equilibrium, stacklevel: int = 4) -> None:
     ----------
     channels : mapping of str to numpy.ndarray
         The run's channels [N]; the total tyre loads ``<tyre>_tyre_load`` that were recorded
-        are judged (the planar front and rear, the spatial model's per wheel).
+        are judged (the planar front and rear, the spatial model's per wheel), or, where only
+        the dynamic loads ``<tyre>_tyre_dynamic_load`` were (a study), those plus the static
+        load.
     equilibrium : mapping of str to float
         The static loads at rest, by the same names [N].
     stacklevel : int
         Of the warning.
     """
     worst = None
-    for name, load in channels.items():
+    for channel, load in channels.items():
+        # the total load, or the dynamic load a study records (the total less the static)
+        dynamic = channel.endswith("_tyre_dynamic_load")
+        name = channel.replace("_tyre_dynamic_load", "_tyre_load") if dynamic else channel
         if not name.endswith("_tyre_load") or name not in equilibrium:
             continue
         static = float(equilibrium[name])
         if not static > 0 or load.size == 0:
             continue
-        ratio = float(np.max(load)) / static
+        ratio = (float(np.max(load)) + (static if dynamic else 0.0)) / static
         if ratio > TYRE_LOAD_FACTOR and (worst is None or ratio > worst[1]):
             worst = (name, ratio, static)
     if worst is not None:

@@ -37,10 +37,12 @@ class Band:
     low, high : float
         The plausible band: outside it a value warns.
     limit : float
-        The physical upper limit: above it a value is refused (the lower limit is the
-        schema's, :attr:`tractor_ride.params.Spec.low`).
+        The physical upper limit: above it a value is refused.
     limit_low : float or None
-        A physical lower limit tighter than the schema's, when there is one.
+        The physical lower limit (below it a value is refused) where one is given; else a
+        hundredth of a positive ``low`` for a quantity with a unit (a value 100 times below
+        any tractor's is a slip of unit, as one 100 times above), the schema's limit for a
+        ratio or a band from 0 (``tractor_ride.params.SCHEMA``).
     reason : str
         What the band covers, where it is not the class of tractors of the module docstring.
     """
@@ -94,7 +96,7 @@ BANDS: Mapping[str, Band] = MappingProxyType({
     "strut.polytropic_exponent": _b(1.0, 1.67, 1.67),
     "strut.orifice_a_area": _b(1e-7, 1e-4, 1e-2, reason="orifices of 0.36-11 mm diameter"),
     "strut.orifice_b_area": _b(1e-7, 1e-4, 1e-2, reason="orifices of 0.36-11 mm diameter"),
-    "strut.valve9_area": _b(0.0, 1e-3, 1e-3),
+    "strut.valve9_area": _b(0.0, 1e-3, 1.9634954084936207e-3, reason="up to the 50-mm diameter valve9= takes; 1e-3 m^2 (36 mm) the largest met"),
     "strut.discharge_coefficient": _b(0.5, 0.9, 1.0),
     "strut.oil_density": _b(800.0, 1000.0, 2000.0, reason="mineral and synthetic hydraulic oils"),
     "strut.oil_viscosity": _b(5e-6, 200e-6, 1e-2, reason="hydraulic oils from hot ISO VG 10 to cold VG 68"),

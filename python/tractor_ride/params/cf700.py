@@ -76,7 +76,7 @@ _SPECS = [
     _s("strut.orifice_a_area", "A_5+A_6", 4.52e-6, "area", T1, "flow area of valves 5 and 6 between chamber 1 and accumulator A (2.4 mm orifice)"),
     _s("strut.orifice_b_area", "A_7+A_8", 4.52e-6, "area", T1, "flow area of valves 7 and 8 between accumulator B and chamber 2 (2.4 mm orifice)"),
     _s("strut.valve9_area", "A_9", 0.0, "area", T1,
-       "flow area of throttle valve 9 between the chambers; 0 = closed (Table 1), 5 mm diameter = fully open (section 5)", 0.0, 1e-3, False),
+       "flow area of throttle valve 9 between the chambers; 0 = closed (Table 1), 5 mm diameter = fully open (section 5)", 0.0, 1.9634954084936207e-3, False),  # up to a 50 mm diameter (valve9=)
     _s("strut.discharge_coefficient", "C_d", 0.7, "dimensionless", T1, "orifice discharge coefficient", 0.0, 1.0),
     _s("strut.oil_density", "rho", 900.0, "density", T1, "oil density"),
     _s("strut.oil_viscosity", "nu", 32e-6, "kinematic_viscosity", "assumed",
@@ -209,7 +209,10 @@ def _with_band(spec: Spec) -> Spec:
     if spec.choices:
         return spec
     b = BANDS[spec.name]
-    low = spec.low if b.limit_low is None else max(spec.low, b.limit_low)
+    limit_low = b.limit_low
+    if limit_low is None and b.low > 0 and spec.dimension != "dimensionless":
+        limit_low = b.low / 100.0  # a slip of unit below, as the upper limit is above
+    low = spec.low if limit_low is None else max(spec.low, limit_low)
     return dataclasses.replace(spec, low=low, high=min(spec.high, b.limit),
                                plausible=(b.low, b.high), band_reason=b.reason)
 

@@ -4,8 +4,8 @@
 :data:`tractor_ride.plausibility.RULES` to a :class:`~tractor_ride.road.Profile` (each strip of a
 :class:`~tractor_ride.road.Track`): its ISO 8608 roughness Gd(n0), estimated from the variance
 of its elevation increments over 1 m (:func:`roughness`), must not exceed
-:data:`~tractor_ride.plausibility.ROAD_GD_MAX`, and no slope between two of its points may exceed
-:data:`~tractor_ride.plausibility.ROAD_SLOPE_MAX`.
+:data:`~tractor_ride.plausibility.ROAD_GD_MAX`, and no rise over 0.1 m (:func:`steepest_slope`)
+may exceed :data:`~tractor_ride.plausibility.ROAD_SLOPE_MAX` times that length.
 A profile in mm read as metres fails both (its roughness is 10^6 and its slopes 10^3 times the
 road's); the message says so when the profile scaled by 1/1000 would pass. The runs apply it
 before any work (:func:`tractor_ride.simulate` and the studies), ``tractor-ride road inspect``
@@ -23,7 +23,7 @@ from ..errors import RoadError
 from ..plausibility import ROAD_GD_MAX, ROAD_SLOPE_MAX
 from .profile import Profile, Track
 
-__all__ = ["RoadFigures", "roughness", "road_figures", "check_plausible"]
+__all__ = ["RoadFigures", "roughness", "steepest_slope", "SLOPE_BASE", "road_figures", "check_plausible"]
 
 #: Spatial frequency of reference n0 of ISO 8608 [cycles/m].
 _N0 = 0.1
@@ -81,7 +81,7 @@ class RoadFigures:
     name : str
         The profile's (and strip's) name.
     max_slope : float
-        Largest ``|dz/dx|`` between neighbouring points [-].
+        Steepest rise over run over 0.1 m (:func:`steepest_slope`) [-].
     gd_n0 : float or None
         ISO 8608 roughness Gd(n0) of the profile [m^3] (:func:`roughness`); None when the profile
         is shorter than four lags.
@@ -97,17 +97,35 @@ class RoadFigures:
         out = []
         if self.gd_n0 is not None and self.gd_n0 * scale ** 2 > ROAD_GD_MAX:
             out.append(f"its ISO 8608 roughness Gd(n0) = {self.gd_n0 * scale ** 2:.3g} m^3 is beyond "
-                       f"class H and the class after it (at most {ROAD_GD_MAX:.3g} m^3)")
+                       f"class H (at most {ROAD_GD_MAX:.3g} m^3, 1.5 times its upper limit)")
         if self.max_slope * scale > ROAD_SLOPE_MAX:
-            out.append(f"its steepest slope {self.max_slope * scale:.3g} (rise over run) is beyond "
-                       f"{ROAD_SLOPE_MAX:g}, which no tyre follows")
+            out.append(f"its steepest slope {self.max_slope * scale:.3g} (rise over run over "
+                       f"{SLOPE_BASE:g} m) is beyond {ROAD_SLOPE_MAX:g}, which no tyre follows")
         return out
+
+
+#: Base length of the slope rule [m]: the order of a tyre's contact length, over which a tyre
+#: sees a rise (a step or a cleat sampled finely is no steeper to it than over this length).
+SLOPE_BASE = 0.1
+
+
+def steepest_slope(distance, elevation, base: float = SLOPE_BASE) -> float:
+    """The steepest rise over run of a profile over the base length ``base`` [m] (or over the
+    point spacing where that is longer): ``max |z(x + L) - z(x)| / L`` on the profile's points
+    and linear interpolation between them [-]; 0 for fewer than two points."""
+    x, z = np.asarray(distance, dtype=float), np.asarray(elevation, dtype=float)
+    if x.size < 2:
+        return 0.0
+    gaps = np.diff(x)
+    coarse = float(np.max(np.abs(np.diff(z)) / gaps * (gaps >= base)))  # spacing beyond L
+    s = x[x <= x[-1] - base]
+    fine = float(np.max(np.abs(np.interp(s + base, x, z) - np.interp(s, x, z))) / base) if s.size else 0.0
+    return max(coarse, fine)
 
 
 def _figures(profile: Profile, name: str) -> RoadFigures:
     x, z = np.asarray(profile.distance), np.asarray(profile.elevation)
-    slope = float(np.max(np.abs(np.diff(z) / np.diff(x)))) if x.size > 1 else 0.0
-    return RoadFigures(name, slope, roughness(x, z))
+    return RoadFigures(name, steepest_slope(x, z), roughness(x, z))
 
 
 def road_figures(road: Profile) -> list[RoadFigures]:

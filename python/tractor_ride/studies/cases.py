@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import os
 import time
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 from typing import Sequence
 
@@ -144,7 +145,7 @@ def cases(params, road, speed, *, valve9="closed", cases: Sequence[str] = ("I", 
 
     from .. import limits
     from ..comfort.weighting import check_rate
-    from ..errors import ModelError, StudyError, TractorRideError
+    from ..errors import ModelError, PlausibilityWarning, StudyError, TractorRideError
     from ..model import _check_road, _check_size, _check_solver, _columns, simulate, valve9_area
 
     if isinstance(cases, str) or not isinstance(cases, Sequence) or not cases:
@@ -167,6 +168,19 @@ def cases(params, road, speed, *, valve9="closed", cases: Sequence[str] = ("I", 
     road = _check_road(road)
     p = _base_params(params)
     _check_size(road, speed, p, duration, fs, _columns(None, True), runs=len(names))
+    # the checks that do not depend on the case, once before the runs (a too-long duration,
+    # a run that never reaches the road): one error, not one per case
+    from ..model.checks import check_inputs
+    from ..model.configuration import _model_kind
+    from ..model.run import _wheelbase
+    from ..road import wheel_inputs
+
+    kind = _model_kind(model)
+    with warnings.catch_warnings():  # its warnings come with each run
+        warnings.simplefilter("ignore", PlausibilityWarning)
+        check_inputs(road, speed, duration, _wheelbase(p), fs, kind, stacklevel=3)
+    if not hasattr(road, "front"):  # a profile or track, not ready wheel inputs
+        wheel_inputs(road, speed, _wheelbase(p), duration=duration, dt=1.0 / fs)
 
     def run(case):
         t0 = time.perf_counter()

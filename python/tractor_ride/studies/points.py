@@ -58,8 +58,10 @@ SPATIAL_ONLY_METRICS: tuple[str, ...] = METRICS[METRICS.index("seat_acc_x_rms"):
 def table_metrics(model: str = "planar") -> tuple[str, ...]:
     """The metric columns of a study table on ``model``: :data:`METRICS` without the spatial
     model's own on the planar model (they would be empty there)."""
-    return METRICS if model == "spatial" else tuple(m for m in METRICS
-                                                    if m not in SPATIAL_ONLY_METRICS)
+    from ..model.configuration import _model_kind
+
+    return METRICS if _model_kind(model) == "spatial" else tuple(
+        m for m in METRICS if m not in SPATIAL_ONLY_METRICS)
 
 STUDY_VARIABLES = ("speed", "case", "valve9")
 

@@ -2,9 +2,10 @@
 //! cut-off f_c, sampled at the control rate, delayed by whole control periods, plus noise (the
 //! noise samples come from the caller, seeded, so that a run is deterministic).
 //!
-//! The low-pass is discretised exactly for a signal held over each period h (zero-order hold):
-//! y_{k+1} = y_k + (1 - exp(-2 pi f_c h)) (x_k - y_k), the step response of the continuous
-//! filter at the sampling instants.
+//! The low-pass is discretised exactly for a signal that steps to each new sample at the
+//! previous sampling instant and holds it over the period h: y_k = y_{k-1} + (1 - exp(-2 pi
+//! f_c h)) (x_k - y_{k-1}), so that the samples of a step are those of the continuous filter's
+//! step response.
 
 use std::collections::VecDeque;
 use std::f64::consts::PI;
