@@ -1,0 +1,181 @@
+"""Controlled valves 5 and 7 (tr.control; docs/model.md section 16): the valves in series with
+the throttles, the control loop against the run in one piece, the valve lag, the limits of the
+commands, determinism, the spatial model's two circuits, and the refusals."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import tractor_ride as tr
+from tractor_ride import control
+from tractor_ride.errors import ModelError, ParameterError
+
+ROAD = tr.road.iso8608("D", length=30.0, seed=3)
+RUN = dict(case="IV", duration=8.0, fs=200.0)
+METRICS = ("seat_wk_rms", "chassis_acc_z_rms", "front_tyre_dynamic_load_rms", "strut_deflection_rms")
+
+
+def _rel(a, b):
+    return max(abs(a[k] - b[k]) / abs(b[k]) for k in METRICS)
+
+
+def test_a_fully_open_valve_leaves_the_strut_as_it_is():
+    # reference: the uncontrolled run. Valves of 1000 m^2 add a resistance 2e-17 of the
+    # throttles' in series (orifice::series is exact): a change of the resistance in its last
+    # bits, which the adaptive steps and the located switches carry to at most 4e-8 of a
+    # channel's RMS over the 8 s (measured); the metrics agree to 1e-8
+    base = tr.simulate(None, ROAD, 2.0, **RUN)
+    wide = control.Valve(area_min=1e3, area_max=1e3)
+    ctl = control.Control(control.Passive(1.0), valve5=wide, valve7=wide)
+    res = tr.simulate(None, ROAD, 2.0, control=ctl, **RUN)
+    assert res.control is None and res.meta["control"]["law"] == "passive"
+    for name, x in base.channels.items():
+        scale = max(float(np.sqrt(np.mean(x ** 2))), 1e-12)
+        assert np.max(np.abs(res[name] - x)) <= 1e-6 * scale, name
+    assert _rel(res.comfort(), base.comfort()) < 1e-8
+
+
+def test_the_valves_add_their_resistance_in_series():
+    # a smaller valve damps more: at command 0 (1 mm^2 in series with the 4.52 mm^2 throttle)
+    # the strut moves less than fully open (20 mm^2)
+    shut = tr.simulate(None, ROAD, 2.0, control=control.Passive(0.0), **RUN).comfort()
+    open_ = tr.simulate(None, ROAD, 2.0, control=control.Passive(1.0), **RUN).comfort()
+    assert shut["strut_deflection_rms"] < 0.6 * open_["strut_deflection_rms"]
+
+
+@pytest.mark.parametrize("model", ["planar", "spatial"])
+def test_the_loop_converges_to_the_run_in_one_piece(model):
+    # a controller of one's own holding a constant command runs the loop (a piece per update,
+    # the integrator restarted at each); its metrics approach those of the valves held in one
+    # piece as the tolerance shrinks
+    road = ROAD if model == "planar" else tr.road.iso8608_two_track("D", length=30.0, seed=3)
+    held = control.Passive(0.4)
+    const = control.Control(lambda t, s: np.full(2 * s.shape[0], 0.4), rate=200.0, initial=0.4)
+    errs = []
+    for rtol in (1e-5, 1e-8):
+        solver = tr.SolverOptions(method="dopri5", rtol=rtol)
+        one = tr.simulate(None, road, 2.0, control=held, solver=solver, model=model, **RUN).comfort()
+        loop = tr.simulate(None, road, 2.0, control=const, solver=solver, model=model, **RUN)
+        assert np.all(loop.control.commands["valve5" if model == "planar" else "valve5_left"] == 0.4)
+        errs.append(_rel(loop.comfort(), one))
+    # measured: 1.2e-5 and 2.1e-9 (planar), 4.9e-6 and 2.9e-9 (spatial)
+    assert errs[0] < 1e-4 and errs[1] < 3e-8, errs
+    assert errs[1] < errs[0] / 100, errs
+
+
+def test_the_valves_follow_their_lag_and_the_commands_their_limits():
+    valve = control.Valve(bandwidth="10 Hz")
+    ctl = control.Control(control.Skyhook(gain="6 kN s/m"), valve5=valve, valve7=valve, rate=250.0)
+    res = tr.simulate(None, ROAD, 2.0, control=ctl, **RUN)
+    rec = res.control
+    h = 1.0 / 250.0
+    assert rec.time[1] - rec.time[0] == pytest.approx(h)
+    for v in ("valve5", "valve7"):
+        c, u = rec.commands[v], rec.positions[v]
+        assert np.all((c >= 0) & (c <= 1)) and np.all((u >= 0) & (u <= 1))
+        assert c.min() < 0.5 < c.max()  # the law acts
+        # reference: the first-order lag's exact response over one period to the held command
+        want = c[:-1] + (u[:-1] - c[:-1]) * math.exp(-2 * math.pi * 10.0 * h)
+        np.testing.assert_allclose(u[1:], want, rtol=0, atol=1e-13)
+
+
+def test_a_dead_time_delays_the_valves_by_whole_periods():
+    seen = []
+
+    def steps(t, signals):  # command 0 from the tenth update on
+        seen.append(t)
+        return [0.0, 0.0] if len(seen) > 10 else [1.0, 1.0]
+
+    slow = control.Valve(dead_time="12 ms", bandwidth="1000 Hz")
+    rec = tr.simulate(None, ROAD, 2.0, control=control.Control(steps, valve5=slow, valve7=slow,
+                                                                rate=250.0), **RUN).control
+    u = rec.positions["valve5"]
+    # 12 ms = 3 periods of 4 ms: the command of update 10 reaches the valve over update 13-14
+    assert np.all(u[:14] == 1.0) and u[14] < 1e-6
+
+
+def test_a_run_with_sensor_noise_is_deterministic_for_its_seed():
+    def run(seed):
+        s = control.Sensors(noise=0.01, seed=seed)
+        return tr.simulate(None, ROAD, 2.0, control=control.Control(control.Skyhook(), sensors=s), **RUN)
+
+    a, b, c = run(1), run(1), run(2)
+    np.testing.assert_array_equal(a.control.commands["valve5"], b.control.commands["valve5"])
+    np.testing.assert_array_equal(a["seat_acc_z"], b["seat_acc_z"])
+    assert not np.array_equal(a.control.commands["valve5"], c.control.commands["valve5"])
+
+
+def test_the_spatial_model_controls_its_cylinders_apart():
+    road = tr.road.iso8608_two_track("D", length=30.0, seed=3)
+
+    def left_stiff(t, signals):
+        assert signals.shape == (2, 4)
+        return [0.0, 0.0, 1.0, 1.0]  # left cylinder's valves shut, the right's open
+
+    res = tr.simulate(None, road, 2.0, model="spatial", control=control.Control(left_stiff), **RUN)
+    rec = res.control
+    assert set(rec.commands) == {"valve5_left", "valve7_left", "valve5_right", "valve7_right"}
+    assert np.all(rec.positions["valve5_right"][1:] > rec.positions["valve5_left"][1:])
+    # the shut cylinder strokes less than the open one
+    left = np.std(res["front_left_cylinder_deflection"]) if "front_left_cylinder_deflection" in res.channels else None
+    sig = rec.signals
+    assert np.std(sig["v_rel_left"]) < np.std(sig["v_rel_right"]), left
+
+
+def test_the_laws_run_on_both_assemblies_and_change_the_ride():
+    two = tr.road.iso8608_two_track("D", length=30.0, seed=3)
+    for model, road in (("planar", ROAD), ("spatial", two)):
+        base = tr.simulate(None, road, 2.0, model=model, control=control.Passive(1.0), **RUN).comfort()
+        for law in (control.Skyhook(), control.Groundhook(), control.Hybrid(alpha=0.3),
+                    control.Skyhook(on_off=True), control.ADD()):
+            m = tr.simulate(None, road, 2.0, model=model, control=law, **RUN).comfort()
+            assert all(math.isfinite(v) for v in m.values())
+            assert m["strut_deflection_rms"] != base["strut_deflection_rms"], (model, law)
+
+
+def test_controls_are_refused_where_there_is_no_valve_or_a_bad_value():
+    with pytest.raises(ModelError, match="no front suspension"):
+        tr.simulate(None, ROAD, 2.0, case="II", duration=3.0, control=control.Skyhook())
+    with pytest.raises(ModelError, match="orifice losses"):
+        tr.simulate(None, ROAD, 2.0, case="IV", duration=3.0, control=control.Skyhook(),
+                    orifice_losses=False)
+    with pytest.raises(ModelError, match="starts at rest"):
+        tr.simulate(None, ROAD, 2.0, duration=3.0, control=control.Skyhook(),
+                    initial_state={"chassis_vel_z": 0.1})
+    with pytest.raises(ModelError, match="tr.control"):
+        tr.simulate(None, ROAD, 2.0, duration=3.0, control="skyhook")
+    with pytest.raises(ParameterError, match="area_max"):
+        control.Valve(area_min="3 mm^2", area_max="2 mm^2")
+    with pytest.raises(ParameterError, match="alpha"):
+        control.Hybrid(alpha=1.5)
+    with pytest.raises(ParameterError, match="command"):
+        control.Passive(2.0)
+    with pytest.raises(ParameterError, match="rate"):
+        control.Control(control.Skyhook(), rate=0)
+    # a controller that returns the wrong number of commands
+    with pytest.raises(tr.SolverError, match="expected 2"):
+        tr.simulate(None, ROAD, 2.0, duration=3.0, control=control.Control(lambda t, s: [0.5]))
+    # text with units
+    v = control.Valve(area_min="1.2 mm", area_max="20 mm^2", bandwidth="0.02 kHz")
+    assert v.area_min == pytest.approx(math.pi * 0.0012 ** 2 / 4) and v.bandwidth == 20.0
+
+
+def test_a_controller_object_is_reset_and_stepped():
+    class Counter:
+        def __init__(self):
+            self.n, self.resets = 0, 0
+
+        def reset(self):
+            self.n, self.resets = 0, self.resets + 1
+
+        def step(self, t, signals):
+            self.n += 1
+            return [0.5, 0.5]
+
+    c = Counter()
+    res = tr.simulate(None, ROAD, 2.0, control=control.Control(c, rate=100.0), **RUN)
+    assert c.resets == 1 and c.n == res.control.time.size
+    assert res.control.time.size == math.ceil(8.0 * 100.0 - 1e-9)
