@@ -336,6 +336,15 @@ pub fn effective_h_max<M: RideModel>(model: &M, o: &RunOptions) -> f64 {
     }
 }
 
+/// [`effective_h_max`] with the options `o` already resolved.
+fn resolved_h_max<M: RideModel>(model: &M, o: &RunOptions) -> f64 {
+    let h = if o.h_max > 0.0 { o.h_max } else { f64::INFINITY };
+    match o.method {
+        Method::Dopri5 | Method::Auto => h.min(model.stable_step()),
+        Method::Rk4 | Method::Ark4 => h,
+    }
+}
+
 pub fn run<M: RideModel>(model: &M, road: &M::Road, o: &RunOptions) -> Result<RunResult, SolveError> {
     run_from(model, road, o, &model.initial_state())
 }
@@ -410,6 +419,8 @@ where
         }
     };
     let t_end = t_out[n - 1];
+    // the tolerances per state are the run's assembly's (a piece's valves change no state scale)
+    let (atol, tol_factor) = (atol_vector(model, o.atol), tol_factors(model, o.axle_tol_factor));
     let mut stats = Stats { h_smallest: f64::INFINITY, ..Stats::default() };
     let (mut t, mut y) = (0.0, y0.to_vec());
     let mut next = 0usize; // the first sample not yet recorded
@@ -433,11 +444,12 @@ where
         let opts = Options {
             method: o.method,
             rtol: o.rtol,
-            atol: atol_vector(m, o.atol),
-            tol_factor: tol_factors(m, o.axle_tol_factor),
-            // a piece after the first starts with the step the previous one would have taken
-            h0: if p > 0 && !(o.h > 0.0) && stats.h_next > 0.0 { stats.h_next } else { o.h },
-            h_max: effective_h_max(m, o),
+            atol: atol.clone(),
+            tol_factor: tol_factor.clone(),
+            // a piece after the first starts with the step the previous one would have taken,
+            // or the whole piece where that is longer (a short piece in one step)
+            h0: if p > 0 && !(o.h > 0.0) && stats.h_next > 0.0 { stats.h_next.max(end - t) } else { o.h },
+            h_max: resolved_h_max(m, o),
             h_min: 1e-13,
             max_steps: o.max_steps,
         };

@@ -79,24 +79,42 @@ pub fn damping_demand(law: &Law, s: &Signals, c_min: f64, c_max: f64) -> Option<
     }
 }
 
+/// Resolution of [`command_for_damping`] in the command [-]: far below any valve's.
+pub const COMMAND_TOL: f64 = 1e-7;
+
 /// The valve command u in [0, 1] at which the damping `damping(u)` [N s/m] of a strut (strictly
 /// decreasing in u: a larger area damps less) equals `demand`: u = 0 where the demand is at or
-/// above damping(0), 1 where at or below damping(1), else the root by bisection to 1e-12 in u.
-pub fn command_for_damping<F: Fn(f64) -> f64>(damping: F, demand: f64) -> f64 {
-    let (hi_c, lo_c) = (damping(0.0), damping(1.0));
-    if !(demand < hi_c) {
+/// above damping(0) = `c_max`, 1 where at or below damping(1) = `c_min`, else the root to
+/// [`COMMAND_TOL`] by regula falsi (Illinois) on [0, 1], which a monotone damping law brings
+/// there in a few evaluations.
+pub fn command_for_damping<F: Fn(f64) -> f64>(damping: F, demand: f64, c_min: f64, c_max: f64) -> f64 {
+    if !(demand < c_max) {
         return 0.0;
     }
-    if !(demand > lo_c) {
+    if !(demand > c_min) {
         return 1.0;
     }
-    let (mut a, mut b) = (0.0f64, 1.0f64);
-    while b - a > 1e-12 {
-        let m = 0.5 * (a + b);
-        if damping(m) > demand {
-            a = m;
+    // f(u) = damping(u) - demand: positive at 0, negative at 1
+    let (mut a, mut fa, mut b, mut fb) = (0.0f64, c_max - demand, 1.0f64, c_min - demand);
+    let mut side = 0i8;
+    for _ in 0..100 {
+        let m = (a * fb - b * fa) / (fb - fa);
+        let fm = damping(m) - demand;
+        if fm > 0.0 {
+            (a, fa) = (m, fm);
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
         } else {
-            b = m;
+            (b, fb) = (m, fm);
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        }
+        if b - a < COMMAND_TOL || fm == 0.0 {
+            return m;
         }
     }
     0.5 * (a + b)
@@ -172,12 +190,22 @@ mod tests {
             let a = 1e-6 + u * 8e-6;
             orifice_damping(piston, rho / (2.0 * cd * cd * a * a), 1e-6, 0.05)
         };
-        for u in [0.0, 0.013, 0.5, 0.77, 1.0] {
-            let got = command_for_damping(c, c(u));
-            assert!((got - u).abs() < 1e-9, "{u}: {got}");
+        let (c_min, c_max) = (c(1.0), c(0.0));
+        for u in [0.013, 0.5, 0.77, 0.999] {
+            let got = command_for_damping(c, c(u), c_min, c_max);
+            assert!((got - u).abs() < 1e-6, "{u}: {got}");
         }
-        assert_eq!(command_for_damping(c, 1e12), 0.0);
-        assert_eq!(command_for_damping(c, 0.0), 1.0);
+        assert_eq!(command_for_damping(c, c_max, c_min, c_max), 0.0);
+        assert_eq!(command_for_damping(c, 1e12, c_min, c_max), 0.0);
+        assert_eq!(command_for_damping(c, 0.0, c_min, c_max), 1.0);
+        // few evaluations: the law's cost at every update
+        let n = std::cell::Cell::new(0);
+        let counted = |u: f64| {
+            n.set(n.get() + 1);
+            c(u)
+        };
+        command_for_damping(counted, c(0.3), c_min, c_max);
+        assert!(n.get() <= 12, "{} evaluations", n.get());
         // the linear damping of the quadratic law: F / v with F = A dp, dp = R q (|q| + q_t)
         let (r, qt, v) = (3.0e12, 2e-6, 0.08);
         let q = piston * v;

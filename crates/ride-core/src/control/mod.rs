@@ -55,7 +55,7 @@ pub fn law_controller<'a, M: RideModel>(model: &'a M, law: Law, valve5: Proporti
             let c_of = |u: f64| model.circuit_damping(j, valve5.area(u), valve7.area(u), sensed.v_rel);
             let (c_min, c_max) = (c_of(1.0), c_of(0.0));
             let demand = damping_demand(&law, &sensed, c_min, c_max).unwrap_or(c_min);
-            let u = command_for_damping(c_of, demand);
+            let u = command_for_damping(c_of, demand, c_min, c_max);
             if !u.is_finite() {
                 return Err(SolveError { message: format!("the law gave a command {u} for circuit {j}"), time: t, quantity: "control".into() });
             }
