@@ -84,6 +84,22 @@ class CoreModel:
         the result); states: whether to record the states ("states" empty otherwise).
         The result's "stats" carry the method and tolerances used."""
 
+    def simulate_controlled(self, dt: float, front: npt.NDArray[np.float64],
+                            rear: npt.NDArray[np.float64], options: Mapping[str, float],
+                            method: str, control: Mapping[str, float], law: str,
+                            gains: Mapping[str, float], controller: object | None = None,
+                            sensor_cutoff: float = ..., sensor_delay: int = 0,
+                            noise: npt.NDArray[np.float64] | None = None, fixed: bool = False,
+                            channels: Sequence[int] | None = None, states: bool = True,
+                            front_right: npt.NDArray[np.float64] | None = None,
+                            rear_right: npt.NDArray[np.float64] | None = None) -> dict:
+        """A controlled run (docs/model.md section 16): control = rate, valve5_/valve7_
+        area_min, area_max, bandwidth, dead_time, initial [SI]; law "passive", "skyhook",
+        "groundhook", "hybrid" or "add" with its gains, or controller(t, signals) -> commands
+        (signals (n_circuits, 4): v_body, v_axle, v_rel, a_body); fixed: the passive command's
+        valves held in one piece. The result dict of simulate plus control_time,
+        control_commands, control_positions, control_signals (update-major)."""
+
 def simulate_many(models: Sequence[CoreModel], dt: float, front: npt.NDArray[np.float64],
                   rear: npt.NDArray[np.float64], options: Mapping[str, float],
                   method: str, channels: Sequence[int] | None = None,
