@@ -720,3 +720,37 @@ def test_progress_bar_in_a_log_is_short_and_quiet_is_silent():
     bar(1, 2)
     bar.close()
     assert q.text == ""
+
+
+def test_simulate_with_a_control_law(tmp_path, capsys):
+    out = tmp_path / "ctl"
+    code, _, err = run(capsys, "simulate", *SHORT, "--control", "skyhook", "--control-gain",
+                       "16 kN s/m", "--control-rate", "250 Hz", "--valve-area", "1.2 mm,5 mm",
+                       "--no-figures", "--out", out)
+    assert code == 0, err
+    table = pd.read_csv(out / "simulate_control.csv", index_col=0)
+    assert len(table) == 750 and table.index[1] == pytest.approx(1 / 250)
+    cmd = table["valve5 command [-]"]
+    assert cmd.between(0, 1).all() and cmd.min() < cmd.max()
+    manifest = tomllib.loads((out / "simulate_manifest.toml").read_text())
+    ctl = manifest["manifest"]["inputs"]["control"]
+    assert ctl["law"] == "skyhook" and ctl["gains"]["gain"] == 16000.0 and ctl["rate"] == 250.0
+    assert ctl["valve5"]["area_max"] == pytest.approx(np.pi * 0.005 ** 2 / 4)
+    # the same run from the API gives the same commands
+    res = tr.simulate(None, tr.road.iso8608("C", length=10, seed=1), 2.0, duration=3.0, fs=200.0,
+                      control=tr.control.Control(tr.control.Skyhook("16 kN s/m"), rate=250.0,
+                                                 valve5=tr.control.Valve("1.2 mm", "5 mm"),
+                                                 valve7=tr.control.Valve("1.2 mm", "5 mm")))
+    np.testing.assert_allclose(cmd.to_numpy(), res.control.commands["valve5"], rtol=0, atol=1e-12)
+
+
+def test_control_options_are_checked(tmp_path, capsys):
+    code, _, err = run(capsys, "simulate", *SHORT, "--control-gain", "3", "--out", tmp_path / "a")
+    assert_one_line_error(code, err, expected_code=2, contains="needs --control")
+    code, _, err = run(capsys, "simulate", *SHORT, "--control", "skyhook", "--case", "II",
+                       "--out", tmp_path / "b")
+    assert_one_line_error(code, err, contains="no front suspension")
+    code, _, err = run(capsys, "simulate", *SHORT, "--control", "skyhook", "--valve-area", "3",
+                       "--out", tmp_path / "c")
+    assert_one_line_error(code, err, expected_code=2, contains="MIN,MAX")
+    assert not (tmp_path / "b").exists()  # a failed command leaves no empty folder

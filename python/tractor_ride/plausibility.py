@@ -43,8 +43,10 @@ ROAD_SLOPE_MAX = 10.0
 #: rougher than 0.8e-6 m^3 (20 times smoother than the middle of class A) is refused.
 ROAD_GD_MAX = 1.5 * 524288e-6
 #: A channel whose RMS is at most this fraction of the largest RMS of the channels it is
-#: judged with carries no motion: it is round-off [-] (:func:`is_motionless`).
-NO_MOTION_RATIO = 1e-9
+#: judged with carries no motion: it is round-off [-] (:func:`is_motionless`). A spatial run on
+#: one strip has lateral seat RMS of 1e-16 of the vertical, 3e-9 with controlled valves (the
+#: two cylinders' pieces round apart); no ride has a real axis a millionth of another.
+NO_MOTION_RATIO = 1e-6
 
 
 @dataclass(frozen=True)

@@ -138,7 +138,8 @@ def _plain(value):
 def run_inputs(meta: Mapping[str, Any]) -> dict[str, Any]:
     """The inputs of a run from its ``res.meta``: speed [m/s], case, valve 9 (as given and as an
     area [m^2]), duration [s], fs [Hz], switches, road (:func:`road_info`), solver settings
-    (the options given and the method and tolerances the run used), version, time."""
+    (the options given and the method and tolerances the run used), the control of a controlled
+    run (its law, gains, valves, rate and sensors), version, time."""
     solver = dict(meta.get("solver", {}))
     options = solver.pop("options", None)
     used = {k: solver[k] for k in ("method", "rtol", "atol", "axle_tol_factor", "h_max")
@@ -154,6 +155,7 @@ def run_inputs(meta: Mapping[str, Any]) -> dict[str, Any]:
         "valve9_area": meta.get("valve9_area"), "duration": meta.get("duration"),
         "fs": meta.get("fs"), "switches": meta.get("switches"), "road": meta.get("road_info"),
         "solver": {"options": given, "used": used},
+        **({"control": meta["control"]} if meta.get("control") is not None else {}),
         "version": meta.get("version"), "created": meta.get("created"),
     })
 

@@ -44,6 +44,48 @@ def _fail(what: str, failed: dict, where, count: int | None = None) -> int:
     return 1
 
 
+def _control(args):
+    """The tr.control.Control of the control options, or None without --control."""
+    from .. import control
+    from ..errors import UsageError
+
+    given = [o for o in ("control_gain", "control_alpha", "control_command", "control_rate",
+                         "valve_area", "valve_bandwidth") if getattr(args, o, None) is not None]
+    if args.control is None:
+        if given or args.control_on_off:
+            raise UsageError(f"--{(given or ['control_on_off'])[0].replace('_', '-')} needs "
+                             f"--control LAW")
+        return None
+    gain = _value(args.control_gain) if args.control_gain is not None else 4000.0
+    law = {"passive": lambda: control.Passive(_value(args.control_command or "1")),
+           "skyhook": lambda: control.Skyhook(gain, on_off=args.control_on_off),
+           "groundhook": lambda: control.Groundhook(gain, on_off=args.control_on_off),
+           "hybrid": lambda: control.Hybrid(gain, alpha=_value(args.control_alpha or "0.5"),
+                                            on_off=args.control_on_off),
+           "add": control.ADD}[args.control]()
+    valve = {}
+    if args.valve_area is not None:
+        parts = [v.strip() for v in args.valve_area.split(",")]
+        if len(parts) != 2:
+            raise UsageError(f"--valve-area {args.valve_area!r}: give MIN,MAX ('1 mm^2,20 mm^2')")
+        valve.update(area_min=_value(parts[0]), area_max=_value(parts[1]))
+    if args.valve_bandwidth is not None:
+        valve["bandwidth"] = _value(args.valve_bandwidth)
+    v = control.Valve(**valve)
+    return control.Control(law, valve5=v, valve7=v,
+                           rate=_value(args.control_rate) if args.control_rate else 500.0)
+
+
+def _control_table(record):
+    """The control record as a table indexed by the update time [s]."""
+    import pandas as pd
+
+    data = {f"{k} command [-]": v for k, v in record.commands.items()}
+    data.update({f"{k} position [-]": v for k, v in record.positions.items()})
+    data.update({f"{k} [{'m/s^2' if k.startswith('a_') else 'm/s'}]": v for k, v in record.signals.items()})
+    return pd.DataFrame(data, index=pd.Index(record.time, name="time [s]"))
+
+
 def cmd_simulate(args) -> int:
     import tractor_ride as tr
     from .. import plots
@@ -54,12 +96,14 @@ def cmd_simulate(args) -> int:
     kw = _run_kwargs(args)
     res = tr.simulate(params, kw["road"], speed=kw["speed"], case=args.case or "IV",
                       valve9=_valve9(args.valve9), duration=kw["duration"], fs=kw["fs"],
-                      model=_model(args))
+                      model=_model(args), control=_control(args))
     table = _metrics_table(res.comfort())
     _print_table(args, table, f"case {res.meta['case']}, {res.meta['speed']:g} m/s, "
                               f"{res.time[-1]:.1f} s on {kw['road'].name}:")
     files = [_write_table(res.to_dataframe(), out, "simulate_response", fmt),
              _write_table(table, out, "simulate_metrics", fmt)]
+    if res.control is not None:
+        files.append(_write_table(_control_table(res.control), out, "simulate_control", fmt))
     if args.figures:
         files.append(_save_figure(args, plots.figure10(res), out / "simulate_figure10.png"))
         files.append(_save_figure(args, plots.figure11(res), out / "simulate_figure11.png"))

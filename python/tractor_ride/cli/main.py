@@ -90,6 +90,27 @@ OPTIONS = {
     "fs": ("run options", ["--fs"], dict(
         metavar="RATE", help="output sample rate ('500', '1 kHz'); default 500 Hz. A run's "
                              "outputs must fit the memory budget of 2 GB")),
+    "control": ("control options", ["--control"], dict(
+        choices=("passive", "skyhook", "groundhook", "hybrid", "add"), metavar="LAW",
+        help="set valves 5 and 7 by a law: passive (held at --control-command), skyhook, "
+             "groundhook, hybrid, add (docs/model.md section 16); needs case IV. Default: no "
+             "valves (the strut as the paper prints it)")),
+    "control_gain": ("control options", ["--control-gain"], dict(
+        metavar="GAIN", help="the law's gain, a damping ('16 kN s/m', or N s/m); default 4 kN s/m")),
+    "control_alpha": ("control options", ["--control-alpha"], dict(
+        metavar="A", help="hybrid: the skyhook share, 0 to 1; default 0.5")),
+    "control_on_off": ("control options", ["--control-on-off"], dict(
+        action="store_true", help="the two-state variant of skyhook, groundhook or hybrid")),
+    "control_command": ("control options", ["--control-command"], dict(
+        metavar="U", help="passive: the valves' command, 0 (smallest area) to 1 (largest); "
+                          "default 1")),
+    "control_rate": ("control options", ["--control-rate"], dict(
+        metavar="RATE", help="control updates per second ('500 Hz'); default 500 Hz")),
+    "valve_area": ("control options", ["--valve-area"], dict(
+        metavar="MIN,MAX", help="the valves' flow area range (areas '1 mm^2,20 mm^2' or "
+                                "diameters '1.1 mm,5 mm'); default 1-20 mm^2")),
+    "valve_bandwidth": ("control options", ["--valve-bandwidth"], dict(
+        metavar="F", help="the valves' bandwidth ('20 Hz'); default 20 Hz")),
     "out": ("output options", ["--out"], dict(
         metavar="DIR", help="output folder; default out/<command>. Files are named after the "
                             "command, so commands can share a folder")),
@@ -115,6 +136,8 @@ OPTIONS = {
 }
 
 RUN = ("params", "road", "speed", "case", "model", "valve9", "duration", "fs")
+CONTROL = ("control", "control_gain", "control_alpha", "control_on_off", "control_command",
+           "control_rate", "valve_area", "valve_bandwidth")
 OUT = ("out", "format", "quiet", "figures")
 PARALLEL = ("cluster", "jobs", "retry")
 STUDY = OUT + ("replace",) + PARALLEL
@@ -148,7 +171,7 @@ def build_parser() -> argparse.ArgumentParser:
         return p
 
     add("simulate", cmd_simulate, "one run: comfort metrics, time histories (Figures 10-11)",
-        RUN + OUT)
+        RUN + CONTROL + OUT)
     p = add("cases", cmd_cases, "the four-case study of Table 2 (cases I-IV)",
             tuple(o for o in RUN if o != "case") + OUT)
     p.add_argument("--cases", metavar="LIST", help="cases to run, e.g. I,IV; default all four")
