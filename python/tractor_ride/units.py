@@ -41,13 +41,14 @@ DIMENSIONS: dict[str, dict[str, float]] = {
     "frequency": {"Hz": 1.0, "kHz": 1e3, "1/s": 1.0},
     "density": {"kg/m3": 1.0, "g/cm3": 1e3, "kg/l": 1e3, "kg/L": 1e3},
     "kinematic_viscosity": {"m2/s": 1.0, "mm2/s": 1e-6, "cSt": 1e-6},
+    "flow": {"m3/s": 1.0, "L/min": 1e-3 / 60.0, "l/min": 1e-3 / 60.0, "L/s": 1e-3, "l/s": 1e-3},
 }
 
 SI_UNIT: dict[str, str] = {
     "dimensionless": "1", "length": "m", "area": "m^2", "volume": "m^3", "pressure": "Pa",
     "mass": "kg", "force": "N", "stiffness": "N/m", "damping": "N s/m", "inertia": "kg m^2",
     "angle": "rad", "velocity": "m/s", "acceleration": "m/s^2", "time": "s", "frequency": "Hz",
-    "density": "kg/m^3", "kinematic_viscosity": "m^2/s",
+    "density": "kg/m^3", "kinematic_viscosity": "m^2/s", "flow": "m^3/s",
 }
 
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"

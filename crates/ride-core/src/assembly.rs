@@ -91,6 +91,14 @@ pub trait RideModel: Sync {
     /// (`control::laws::orifice_damping`), as the planar strut's (a spatial cylinder's over its
     /// share 1/2), so that the laws' gains mean the same in both assemblies.
     fn circuit_damping(&self, j: usize, a5: f64, a7: f64, v_rel: f64) -> f64;
+    /// The assembly with a levelling pump delivering `flows[j]` [m^3/s] into chamber 1 of each
+    /// circuit j (negative: draining).
+    fn with_pump(self, flows: &[f64]) -> Self
+    where
+        Self: Sized;
+    /// Each circuit's strut compression from the design pose [m] (the level) and its
+    /// accumulator A's gas pressure [Pa] at the state y.
+    fn strut_levels(&self, y: &[f64], out: &mut [(f64, f64)]);
     /// The signals of circuit j's strut at (t, y): the absolute vertical velocities [m/s] of its
     /// top (chassis) and bottom (axle) ends and its extension rate; the acceleration is left 0
     /// (the control loop differentiates the velocity).

@@ -206,6 +206,33 @@ pub struct Fluid {
     pub losses: bool,
 }
 
+/// A change during a run (issue 22; docs/model.md section 16): a quantity that rises by `size`
+/// at a constant rate from `start` [s] over `duration` [s] (a step for no duration): the lift
+/// cylinder's stroke (the rod's length at rest shortens by it [m]: the implement lifted), a
+/// load on the chassis at the front axle [N].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Ramp {
+    pub start: f64,
+    pub duration: f64,
+    pub size: f64,
+}
+
+impl Ramp {
+    /// The value and its rate at time `t` [s]: 0 before the start, `size` after the end,
+    /// linear between.
+    #[inline]
+    pub fn at(&self, t: f64) -> (f64, f64) {
+        if self.size == 0.0 || t < self.start {
+            return (0.0, 0.0);
+        }
+        if !(self.duration > 0.0) || t >= self.start + self.duration {
+            return (self.size, 0.0);
+        }
+        let rate = self.size / self.duration;
+        (rate * (t - self.start), rate)
+    }
+}
+
 /// Every quantity the model needs, in SI units, with the derived geometry.
 #[derive(Clone, Debug)]
 pub struct Config {
@@ -253,6 +280,12 @@ pub struct Config {
     /// The oil and orifice law the strut's orifice resistances were built from: the controlled
     /// valves' resistances are built from it too ([`StrutParams::with_valves`]).
     pub fluid: Fluid,
+    /// The lift cylinder's stroke during the run [m] (none by default).
+    pub lift_stroke: Ramp,
+    /// A vertical load on the chassis at the front axle during the run [N] (down; none by
+    /// default): a front loader's load or front ballast; it acts at the strut's top (the
+    /// cylinders' tops, half each) and needs the front suspension.
+    pub front_load: Ramp,
     // geometry in the chassis frame (origin chassis CG, x forward, z up)
     /// Ground points under the hubs at the design pose (the contacts stay under the hubs:
     /// [`crate::model::kinematics::Frame::below`]).
@@ -357,6 +390,7 @@ impl Config {
             c_stop: if sw.damping { p("strut.bump_stop_damping")? } else { 0.0 },
             p_cav: p("strut.cavitation_pressure")?,
             c_closed: crate::elements::strut::CAVITY_CLOSED,
+            q_in: 0.0,
         };
         let damp = |k: &str| -> Result<f64, ConfigError> { if sw.damping { p(k) } else { Ok(0.0) } };
 
@@ -461,6 +495,8 @@ impl Config {
             c_l: damp("hitch.lift_damping")?,
             strut,
             fluid: Fluid { rho, cd, nu, re_t, path, losses },
+            lift_stroke: Ramp::default(),
+            front_load: Ramp::default(),
             p_front_contact: [l_f, -h_b],
             p_rear_contact: [-l_r, -h_b],
             p_front_hub: [l_f, r_f - h_b],

@@ -21,7 +21,7 @@ use ride_core::road::{RoadInput, Track, WheelTracks};
 use ride_core::outputs::LEAN_CHANNELS;
 use ride_core::control::{law_controller, laws::Law, laws::Signals, SensorSpec};
 use ride_core::elements::valve::ProportionalValve;
-use ride_core::simulate::{effective_h_max, run_controlled, run_from, run_many, Accuracy, ControlLog, ControlSpec, RideModel, RunOptions, RunResult};
+use ride_core::simulate::{effective_h_max, run_controlled, run_from, run_many, Accuracy, ControlLog, ControlSpec, Levelling, RideModel, RunOptions, RunResult};
 use ride_core::spatial::{self, SpatialModel, SpatialSwitches};
 use ride_core::simulate::{AXLE_TOL_ARK4, AXLE_TOL_ARK4_METRICS, AXLE_TOL_DOPRI5, AXLE_TOL_DOPRI5_METRICS, RTOL_ARK4, RTOL_ARK4_METRICS, RTOL_DOPRI5, RTOL_DOPRI5_METRICS};
 use ride_core::solver::{Method, SolveError};
@@ -258,7 +258,14 @@ fn control_spec(c: &HashMap<String, f64>) -> PyResult<ControlSpec> {
         ProportionalValve::new(get(&format!("{v}_area_min"))?, get(&format!("{v}_area_max"))?, get(&format!("{v}_bandwidth"))?, get(&format!("{v}_dead_time"))?)
             .map_err(|e| PyValueError::new_err(format!("{v}: {}", e.0)))
     };
-    Ok(ControlSpec { rate: get("rate")?, valve5: valve("valve5")?, valve7: valve("valve7")?, initial: get("initial")? })
+    let valves = if c.contains_key("valve5_area_min") { Some((valve("valve5")?, valve("valve7")?)) } else { None };
+    Ok(ControlSpec { rate: get("rate")?, valves, initial: get("initial").unwrap_or(1.0) })
+}
+
+/// The levelling circuit from the binding's dict (SI): `flow`, `band`, `cutoff`, `relief`.
+fn levelling(l: &HashMap<String, f64>) -> PyResult<Levelling> {
+    let get = |k: &str| l.get(k).copied().ok_or_else(|| PyValueError::new_err(format!("levelling: missing {k}")));
+    Ok(Levelling { flow: get("flow")?, band: get("band")?, cutoff: get("cutoff")?, relief: get("relief")? })
 }
 
 /// A built-in law from its name and gains (N s/m; `alpha` [-]; `on_off` 0 or 1; `command` [-]).
@@ -280,6 +287,8 @@ fn log_dict<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, log: ControlLog) -> Py
     d.set_item("control_commands", log.commands.into_pyarray(py))?;
     d.set_item("control_positions", log.positions.into_pyarray(py))?;
     d.set_item("control_signals", log.signals.into_pyarray(py))?;
+    d.set_item("control_pump", log.pump.into_pyarray(py))?;
+    d.set_item("control_level", log.level.into_pyarray(py))?;
     Ok(())
 }
 
@@ -287,11 +296,13 @@ fn log_dict<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, log: ControlLog) -> Py
 /// signals) -> commands` (signals an (n_circuits, 4) array v_body, v_axle, v_rel, a_body;
 /// commands 2 n_circuits values in [0, 1]).
 #[allow(clippy::too_many_arguments)]
-fn controlled<'py, M: RideModel>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOptions, spec: &ControlSpec, law: Law, sensors: SensorSpec, controller: Option<Py<PyAny>>) -> PyResult<Bound<'py, PyDict>> {
+fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOptions, spec: &ControlSpec, level: Option<Levelling>, law: Law, sensors: SensorSpec, controller: Option<Py<PyAny>>) -> PyResult<Bound<'py, PyDict>> {
+    let level = level.as_ref();
     let (res, log) = match controller {
         None => {
-            let ctl = law_controller(m, law, spec.valve5, spec.valve7, 1.0 / spec.rate, sensors);
-            py.detach(|| run_controlled(m, r, o, spec, ctl)).map_err(solve_err)?
+            let (v5, v7) = spec.valves.unwrap_or((ProportionalValve { area_min: 1.0, area_max: 1.0, bandwidth: 1.0, dead_time: 0.0 }, ProportionalValve { area_min: 1.0, area_max: 1.0, bandwidth: 1.0, dead_time: 0.0 }));
+            let ctl = law_controller(m, law, v5, v7, 1.0 / spec.rate, sensors);
+            py.detach(|| run_controlled(m, r, o, spec, level, ctl)).map_err(solve_err)?
         }
         Some(cb) => {
             let nc = m.n_circuits();
@@ -305,7 +316,7 @@ fn controlled<'py, M: RideModel>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOpt
                 out.copy_from_slice(&got);
                 Ok(())
             };
-            run_controlled(m, r, o, spec, ctl).map_err(solve_err)?
+            run_controlled(m, r, o, spec, level, ctl).map_err(solve_err)?
         }
     };
     let d = result_dict(py, res, effective_h_max(m, o))?;
@@ -524,6 +535,38 @@ impl CoreModel {
         }
     }
 
+    /// This model with a change during its runs (docs/model.md section 16): `kind` "lift" (the
+    /// lift rod's length at rest shortens by `size` [m]) or "front_load" (a vertical load of
+    /// `size` [N] down on the chassis at the front axle), rising at a constant rate from
+    /// `start` [s] over `duration` [s] (0: a step).
+    fn with_event(&self, kind: &str, start: f64, duration: f64, size: f64) -> PyResult<CoreModel> {
+        if !(start.is_finite() && start >= 0.0 && duration.is_finite() && duration >= 0.0 && size.is_finite()) {
+            return Err(PyValueError::new_err(format!("{kind}: start {start} s and duration {duration} s must be finite and >= 0, size {size} finite")));
+        }
+        let ramp = ride_core::config::Ramp { start, duration, size };
+        let set = |c: &mut Config| -> PyResult<()> {
+            match kind {
+                "lift" => c.lift_stroke = ramp,
+                "front_load" => c.front_load = ramp,
+                _ => return Err(PyValueError::new_err(format!("unknown event {kind:?}"))),
+            }
+            Ok(())
+        };
+        let core = match &self.core {
+            Core::Planar(m) => {
+                let mut m = m.clone();
+                set(&mut m.cfg)?;
+                Core::Planar(m)
+            }
+            Core::Spatial(m) => {
+                let mut m = m.clone();
+                set(&mut m.cfg.c)?;
+                Core::Spatial(m)
+            }
+        };
+        Ok(CoreModel { core })
+    }
+
     /// Rate [1/s] of the oil transfer through valve 9 at rest (0 when closed).
     fn transfer_rate(&self) -> f64 {
         match &self.core {
@@ -601,7 +644,7 @@ impl CoreModel {
     /// (per update, circuit and signal) the sensors of a built-in law. `fixed`: the valves held
     /// at the passive command for the whole run, integrated in one piece (no loop). Returns the
     /// result dict with the control log.
-    #[pyo3(signature = (dt, front, rear, options, method, control, law, gains, controller=None, sensor_cutoff=f64::INFINITY, sensor_delay=0, noise=None, fixed=false, channels=None, states=true, front_right=None, rear_right=None))]
+    #[pyo3(signature = (dt, front, rear, options, method, control, law, gains, controller=None, sensor_cutoff=f64::INFINITY, sensor_delay=0, noise=None, fixed=false, levelling=None, channels=None, states=true, front_right=None, rear_right=None))]
     #[allow(clippy::too_many_arguments)]
     fn simulate_controlled<'py>(
         &self,
@@ -619,6 +662,7 @@ impl CoreModel {
         sensor_delay: usize,
         noise: Option<PyReadonlyArray1<f64>>,
         fixed: bool,
+        levelling: Option<HashMap<String, f64>>,
         channels: Option<Vec<usize>>,
         states: bool,
         front_right: Option<PyReadonlyArray1<f64>>,
@@ -627,6 +671,7 @@ impl CoreModel {
         let road = self.road(dt, front, rear, front_right, rear_right)?;
         let o = recording(run_options(&options, method)?, channels, states, self.nch())?;
         let spec = control_spec(&control)?;
+        let level = levelling.as_ref().map(self::levelling).transpose()?;
         let law = control_law(law, &gains)?;
         let sensors = SensorSpec { cutoff: sensor_cutoff, delay: sensor_delay, noise: noise.map(|a| a.as_slice().map(|s| s.to_vec())).transpose()?.unwrap_or_default() };
         let no_valves = || PyValueError::new_err("a controlled run needs the front suspension (case IV) with its orifice losses on");
@@ -634,22 +679,24 @@ impl CoreModel {
             (Core::Planar(m), Road::Planar(r)) => {
                 if fixed {
                     let Law::Passive { command } = law else { return Err(PyValueError::new_err("fixed valves need the passive law")) };
-                    let areas = vec![(spec.valve5.area(command), spec.valve7.area(command)); m.n_circuits().max(1)];
+                    let (v5, v7) = spec.valves.ok_or_else(|| PyValueError::new_err("fixed valves need the valves"))?;
+                    let areas = vec![(v5.area(command), v7.area(command)); m.n_circuits().max(1)];
                     let mv = m.with_valves(&areas).ok_or_else(no_valves)?;
                     let res = py.detach(|| run_from(&mv, r, &o, &mv.initial_state())).map_err(solve_err)?;
                     return result_dict(py, res, effective_h_max(&mv, &o));
                 }
-                controlled(py, m, r, &o, &spec, law, sensors, controller)
+                controlled(py, m, r, &o, &spec, level, law, sensors, controller)
             }
             (Core::Spatial(m), Road::Spatial(r)) => {
                 if fixed {
                     let Law::Passive { command } = law else { return Err(PyValueError::new_err("fixed valves need the passive law")) };
-                    let areas = vec![(spec.valve5.area(command), spec.valve7.area(command)); 2];
+                    let (v5, v7) = spec.valves.ok_or_else(|| PyValueError::new_err("fixed valves need the valves"))?;
+                    let areas = vec![(v5.area(command), v7.area(command)); 2];
                     let mv = m.with_valves(&areas).ok_or_else(no_valves)?;
                     let res = py.detach(|| run_from(&mv, r, &o, &mv.initial_state())).map_err(solve_err)?;
                     return result_dict(py, res, effective_h_max(&mv, &o));
                 }
-                controlled(py, m, r, &o, &spec, law, sensors, controller)
+                controlled(py, m, r, &o, &spec, level, law, sensors, controller)
             }
             _ => unreachable!(),
         }

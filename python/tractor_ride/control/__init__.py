@@ -13,11 +13,17 @@ The laws (:mod:`~tractor_ride.control.laws`): :class:`Passive`, :class:`Skyhook`
 :class:`Groundhook`, :class:`Hybrid`, :class:`ADD`, or a controller of one's own (a callable
 ``f(t, signals) -> commands`` or an object with ``reset()`` and ``step(t, signals)``). The
 valves and sensors (:mod:`~tractor_ride.control.loop`): :class:`Valve`, :class:`Sensors`,
-:class:`Control`; what the controller did: :class:`ControlRecord`.
+:class:`Control`; what the controller did: :class:`ControlRecord`. Level control and load
+changes (:mod:`~tractor_ride.control.levelling`): :class:`Levelling`, :class:`Lift`::
+
+    res = tr.simulate(None, road, 2.0, levelling=tr.control.Levelling("10 L/min"),
+                      events=[tr.control.Lift(at="5 s", stroke="50 mm")])
+    res.control.pump["strut"]              # the pump's flow per update
 """
 
 from .laws import ADD, Groundhook, Hybrid, Law, Passive, Skyhook
+from .levelling import FrontLoad, Levelling, Lift
 from .loop import Control, ControlRecord, Sensors, Valve
 
 __all__ = ["Law", "Passive", "Skyhook", "Groundhook", "Hybrid", "ADD", "Valve", "Sensors",
-           "Control", "ControlRecord"]
+           "Control", "ControlRecord", "Levelling", "Lift", "FrontLoad"]

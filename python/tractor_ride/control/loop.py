@@ -206,23 +206,39 @@ class ControlRecord:
     signals : dict of str to numpy.ndarray
         The signals the controller got (``v_body``, ``v_axle``, ``v_rel`` [m/s], ``a_body``
         [m/s^2], with the circuit's suffix on the spatial model), before any sensor model.
+        Empty without controlled valves.
+    pump, level : dict of str to numpy.ndarray
+        With level control, per circuit (``"strut"``; ``"left"``, ``"right"`` on the spatial
+        model): the pump's flow over the period from each update [m^3/s] (positive into
+        chamber 1) and the sensed strut compression [m]; empty without.
     """
 
     time: np.ndarray
     commands: dict
     positions: dict
     signals: dict
+    pump: dict = field(default_factory=dict)
+    level: dict = field(default_factory=dict)
 
     @classmethod
     def from_core(cls, raw: dict, n_circuits: int) -> ControlRecord:
         t = np.asarray(raw["control_time"])
         n = t.size
         sides = [""] if n_circuits == 1 else ["_left", "_right"]
-        cmd = np.asarray(raw["control_commands"]).reshape(n, 2 * n_circuits)
-        pos = np.asarray(raw["control_positions"]).reshape(n, 2 * n_circuits)
-        sig = np.asarray(raw["control_signals"]).reshape(n, n_circuits, 4)
-        names = [f"valve{v}{s}" for s in sides for v in (5, 7)]
-        signals = {f"{k}{s}": sig[:, j, i] for j, s in enumerate(sides)
-                   for i, k in enumerate(("v_body", "v_axle", "v_rel", "a_body"))}
-        return cls(t, {k: cmd[:, i] for i, k in enumerate(names)},
-                   {k: pos[:, i] for i, k in enumerate(names)}, signals)
+        commands, positions, signals, pump, level = {}, {}, {}, {}, {}
+        if np.asarray(raw["control_commands"]).size:
+            cmd = np.asarray(raw["control_commands"]).reshape(n, 2 * n_circuits)
+            pos = np.asarray(raw["control_positions"]).reshape(n, 2 * n_circuits)
+            sig = np.asarray(raw["control_signals"]).reshape(n, n_circuits, 4)
+            names = [f"valve{v}{s}" for s in sides for v in (5, 7)]
+            commands = {k: cmd[:, i] for i, k in enumerate(names)}
+            positions = {k: pos[:, i] for i, k in enumerate(names)}
+            signals = {f"{k}{s}": sig[:, j, i] for j, s in enumerate(sides)
+                       for i, k in enumerate(("v_body", "v_axle", "v_rel", "a_body"))}
+        if np.asarray(raw.get("control_pump", [])).size:
+            circuits = ["strut"] if n_circuits == 1 else ["left", "right"]
+            q = np.asarray(raw["control_pump"]).reshape(n, n_circuits)
+            lv = np.asarray(raw["control_level"]).reshape(n, n_circuits)
+            pump = {c: q[:, j] for j, c in enumerate(circuits)}
+            level = {c: lv[:, j] for j, c in enumerate(circuits)}
+        return cls(t, commands, positions, signals, pump, level)

@@ -151,7 +151,7 @@ def _solver_error(exc: RuntimeError) -> SolverError:
 def simulate(params=None, road: Profile | WheelInputs | None = None, speed: float = 2.0, *, case="IV",
              valve9=None, duration=None, fs: float = 500.0, solver: SolverOptions | None = None,
              initial_state=None, channels=None, states: bool = True, model: str = "planar",
-             control=None, **switches) -> Response:
+             control=None, levelling=None, events=None, **switches) -> Response:
     """Simulate a run over a road from the static equilibrium.
 
     Every input is checked before any work (:mod:`tractor_ride.limits`); numbers are SI and
@@ -202,6 +202,15 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
         sensors of :class:`~tractor_ride.control.Control`). Needs the front suspension with
         its orifice losses; the run starts at rest (no ``initial_state``). On the spatial model
         each cylinder's valves are controlled apart. ``res.control`` records the commands.
+    levelling : tractor_ride.control.Levelling, optional
+        A levelling circuit that pumps oil into or out of chamber 1 to keep the strut at its
+        level (needs the front suspension; ``res.control.pump`` records its flow). The run
+        starts at the levelled rest.
+    events : sequence of tractor_ride.control.Lift or FrontLoad, optional
+        Changes during the run: the implement lifted (or lowered) on the hitch
+        (:class:`~tractor_ride.control.Lift`, needs the implement: cases III and IV) and a load
+        on the chassis at the front axle (:class:`~tractor_ride.control.FrontLoad`, needs the
+        front suspension); one of each kind.
 
     Returns
     -------
@@ -240,24 +249,32 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     inputs = _road_inputs(road, built.speed, built.params, duration, kind)
     dur = float(duration) if duration is not None else inputs.duration
     ctl = _check_control(control, sw, initial_state)
+    lev = _check_levelling(levelling, sw, initial_state)
+    core = _with_events(built.core, events, sw)
     y0 = _initial_state(built, initial_state)
     a = _road_arrays(inputs, kind)
     extra = {k: a[k] for k in ("front_right", "rear_right") if k in a}
     t0 = _time.perf_counter()
     try:
-        if ctl is None:
-            raw = built.core.simulate(a["dt"], a["front"], a["rear"], _core_options(solver, fs, dur),
-                                      solver.method, y0, sel, bool(states), **extra)
+        if ctl is None and lev is None:
+            raw = core.simulate(a["dt"], a["front"], a["rear"], _core_options(solver, fs, dur),
+                                solver.method, y0, sel, bool(states), **extra)
         else:
-            raw = _simulate_controlled(built, ctl, a, extra, _core_options(solver, fs, dur), solver,
-                                       dur, sel, states, kind)
+            raw = _simulate_controlled(core, ctl, lev, a, extra, _core_options(solver, fs, dur),
+                                       solver, dur, sel, states, kind)
     except RuntimeError as exc:
         raise _solver_error(exc) from None
     res = _to_response(raw, built, road, inputs, fs, case, solver, _time.perf_counter() - t0, valve9)
-    if ctl is not None:
+    if events:
+        res.meta["events"] = [{type(e).__name__: vars(e).copy()}
+                              for e in ([events] if hasattr(events, "at") else events)]
+    if lev is not None:
+        res.meta["levelling"] = vars(lev).copy()
+    if ctl is not None or lev is not None:
         from ..control import ControlRecord
 
-        res.meta["control"] = ctl.describe()
+        if ctl is not None:
+            res.meta["control"] = ctl.describe()
         record = None if "control_time" not in raw else ControlRecord.from_core(raw, 1 if kind == "planar" else 2)
         res = Response(time=res.time, channels=res.channels, states=res.states, meta=res.meta, control=record)
     check_loads(res.channels, res.meta["equilibrium"], stacklevel=4)
@@ -286,22 +303,71 @@ def _check_control(control, sw, initial_state):
     return ctl
 
 
-def _simulate_controlled(built, ctl, a, extra, options, solver, duration, sel, states, kind):
-    """The core's controlled run of ``built`` (a built-in law in the core; a controller of one's
-    own called back at every update; the passive law's valves held in one piece)."""
+def _check_levelling(levelling, sw, initial_state):
+    """The :class:`~tractor_ride.control.Levelling` of a run, or None; refused without the
+    front suspension or with an initial state."""
+    if levelling is None:
+        return None
+    from ..control import Levelling
+
+    if not isinstance(levelling, Levelling):
+        raise ModelError(f"levelling = {levelling!r}: a tr.control.Levelling")
+    if not sw.get("front_suspension", False):
+        raise ModelError("levelling: the run has no front suspension, so no strut to level "
+                         "(case IV, or front_suspension=True)")
+    if initial_state is not None:
+        raise ModelError("levelling: a levelled run starts at rest; initial_state is not taken")
+    return levelling
+
+
+def _with_events(core, events, sw):
+    """The core model with the changes of ``events`` (a tr.control.Lift and a FrontLoad, one
+    of each at most)."""
+    if events is None:
+        return core
+    from ..control import FrontLoad, Lift
+
+    events = [events] if isinstance(events, (Lift, FrontLoad)) else list(events)
+    kinds = [type(e) for e in events]
+    if not all(k in (Lift, FrontLoad) for k in kinds) or len(set(kinds)) < len(kinds):
+        raise ModelError(f"events = {events!r}: tr.control.Lift and tr.control.FrontLoad, one of "
+                         f"each at most (more are not modelled yet)")
+    for e in events:
+        if isinstance(e, Lift):
+            if not sw.get("implement", False):
+                raise ModelError("events: a Lift needs the implement on the hitch (cases III and IV)")
+            core = core.with_event("lift", float(e.at), float(e.duration), float(e.stroke))
+        else:
+            if not sw.get("front_suspension", False):
+                raise ModelError("events: a FrontLoad acts at the strut's top and needs the front "
+                                 "suspension (case IV, or front_suspension=True)")
+            core = core.with_event("front_load", float(e.at), float(e.duration), float(e.force))
+    return core
+
+
+def _simulate_controlled(core, ctl, lev, a, extra, options, solver, duration, sel, states, kind):
+    """The core's controlled run (a built-in law in the core; a controller of one's own called
+    back at every update; the passive law's valves held in one piece without level control;
+    level control alone at its own rate)."""
     from ..control import Law, Passive
 
-    law = ctl.law
     n_circ = 1 if kind == "planar" else 2
-    kw = dict(channels=sel, states=bool(states), **extra)
+    kw = dict(channels=sel, states=bool(states), levelling=None if lev is None else lev.core(),
+              **extra)
+    if ctl is None:
+        spec = {"rate": float(lev.rate), "initial": 1.0}
+        return core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
+                                        spec, "passive", {"command": 1.0}, **kw)
+    law = ctl.law
     if isinstance(law, Passive):
-        return built.core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
-                                              ctl.core_spec(), "passive", law.gains(), fixed=True, **kw)
+        return core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
+                                        ctl.core_spec(), "passive", law.gains(),
+                                        fixed=lev is None, **kw)
     if isinstance(law, Law):
         s = ctl.sensors
         n_updates = int(math.ceil(duration * ctl.rate)) + 2
         noise = s.samples(n_updates, n_circ, ctl.rate)
-        return built.core.simulate_controlled(
+        return core.simulate_controlled(
             a["dt"], a["front"], a["rear"], options, solver.method, ctl.core_spec(), law.name,
             law.gains(), sensor_cutoff=float("inf") if s.cutoff is None else s.cutoff,
             sensor_delay=int(s.delay), noise=noise, **kw)
@@ -316,9 +382,9 @@ def _simulate_controlled(built, ctl, a, extra, options, solver, duration, sel, s
         out = np.asarray(call(t, signals), dtype=float).ravel()
         return out.tolist()
 
-    return built.core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
-                                          ctl.core_spec(), "passive", {"command": ctl.initial},
-                                          controller=controller, **kw)
+    return core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
+                                    ctl.core_spec(), "passive", {"command": ctl.initial},
+                                    controller=controller, **kw)
 
 
 def _core_options(solver: SolverOptions, fs: float, duration: float) -> dict[str, float]:

@@ -69,7 +69,7 @@ impl Model {
         }
         on_chassis.add(k.rear_contact.arm, [f.fx_rear, f.tyre_rear]);
         if sw.front_suspension {
-            k.strut_top.jz.add_to(f.strut.force, &mut r);
+            k.strut_top.jz.add_to(f.strut.force - f.front_load, &mut r);
             k.axle.jz.add_to(-f.strut.force, &mut r);
         }
         if sw.cabin_suspension {

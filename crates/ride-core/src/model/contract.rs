@@ -130,4 +130,18 @@ impl RideModel for Model {
         let p = self.cfg.strut.with_valves(Some(a5), Some(a7), f.rho, f.cd, f.nu, f.re_t, f.path, k);
         (orifice_damping(p.a1, p.r_a, p.qt_a, v_rel) + orifice_damping(p.a2, p.r_b, p.qt_b, v_rel)) / k
     }
+    fn with_pump(mut self, flows: &[f64]) -> Model {
+        if let Some(q) = flows.first() {
+            self.cfg.strut.q_in = *q;
+        }
+        self
+    }
+    fn strut_levels(&self, y: &[f64], out: &mut [(f64, f64)]) {
+        if let Some(o) = out.first_mut() {
+            let (k, d) = (self.kin(y), self.design());
+            let s = (k.axle.r[1] - d.axle.r[1]) - (k.strut_top.r[1] - d.strut_top.r[1]);
+            let p = &self.cfg.strut;
+            *o = (s, crate::elements::strut::gas_pressure(p.p_a0, p.v_a0, p.n, y[Y_VA]));
+        }
+    }
 }

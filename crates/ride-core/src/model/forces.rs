@@ -35,6 +35,8 @@ pub struct Forces {
     /// Lift-rod tension [N] and its direction on E (unit vector from E to F).
     pub lift: f64,
     pub lift_dir: V2,
+    /// The front load on the chassis at the strut's top [N] (down; [`crate::config::Config::front_load`]).
+    pub front_load: f64,
     pub strut: StrutState,
     pub s: f64,
     pub sdot: f64,
@@ -101,6 +103,7 @@ impl Model {
             f.s = (k.axle.r[1] - d.axle.r[1]) - (k.strut_top.r[1] - d.strut_top.r[1]);
             f.sdot = k.axle.v[1] - k.strut_top.v[1];
             f.strut = self.strut_in(f.s, f.sdot, y, lock, q_9);
+            f.front_load = c.front_load.at(t).0;
         }
         f.regime = match lock {
             Some(r) => r,
@@ -116,7 +119,7 @@ impl Model {
             }
         };
         if let Some((_, _, _, e, fp)) = &k.hitch {
-            (f.lift, f.lift_dir) = self.lift_force(e, fp);
+            (f.lift, f.lift_dir) = self.lift_force(t, e, fp);
         }
         f
     }
@@ -157,9 +160,10 @@ impl Model {
     }
 
     /// Lift-rod tension [N] and its direction on E (unit vector E -> F) from the rod's end E on
-    /// the lower link and F on the lift arm.
+    /// the lower link and F on the lift arm at time `t` [s]: the rod's extension from its
+    /// length at rest plus the cylinder's stroke by then ([`crate::config::LiftStroke`]).
     #[inline(always)]
-    pub(crate) fn lift_force(&self, e: &Loc, fp: &Loc) -> (f64, V2) {
+    pub(crate) fn lift_force(&self, t: f64, e: &Loc, fp: &Loc) -> (f64, V2) {
         let c = &self.cfg;
         let (e0, f0p) = match &self.design().hitch {
             Some((_, _, _, e0, f0p)) => (e0, f0p),
@@ -168,7 +172,8 @@ impl Model {
         let (dir, l) = lift_rod(e, fp);
         let l0 = lift_rod(e0, f0p).1;
         let rate = lift::extension_rate(dir, e.v, fp.v);
-        (lift::tension(self.pre.lift, c.k_l, c.c_l, l - l0, rate), dir)
+        let (d, d_rate) = c.lift_stroke.at(t);
+        (lift::tension(self.pre.lift, c.k_l, c.c_l, l - l0 + d, rate + d_rate), dir)
     }
 }
 

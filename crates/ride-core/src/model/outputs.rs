@@ -170,7 +170,7 @@ impl Model {
         out[30] = match &pose {
             Some(pose) => {
                 let lower = link_frame(&chassis, &pose.lower, qd[QPSI]);
-                self.lift_force(&lower.locate(c.hitch.e_on_lower()), &chassis.locate(c.p_lift_arm)).0
+                self.lift_force(t, &lower.locate(c.hitch.e_on_lower()), &chassis.locate(c.p_lift_arm)).0
             }
             None => 0.0,
         };

@@ -174,7 +174,7 @@ impl SpatialModel {
         }
         if sw.front_suspension {
             for j in 0..2 {
-                on_chassis.add_z(k.cyl_top[j].arm, f.cyl[j].force);
+                on_chassis.add_z(k.cyl_top[j].arm, f.cyl[j].force - 0.5 * f.front_load);
                 on_axle.add_z(k.cyl_bot[j].arm, -f.cyl[j].force);
             }
         }
@@ -303,7 +303,7 @@ impl SpatialModel {
             let cross = c.ssw.cross_connected;
             for j in 0..2 {
                 let p = &c.circuit[j]; // its orifices (the valves of a controlled run)
-                let (a1, a2) = (p.a1 * sdot[j], p.a2 * sdot[if cross { 1 - j } else { j }]);
+                let (a1, a2) = (p.a1 * sdot[j] + p.q_in, p.a2 * sdot[if cross { 1 - j } else { j }]);
                 // a chamber held (or, unheld, found) cavitating: the circuit's volumes decouple
                 let ch = chambers(y, lock, j);
                 let (cav1, cav2) = if ch.held {

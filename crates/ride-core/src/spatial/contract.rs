@@ -133,4 +133,18 @@ impl RideModel for SpatialModel {
         let p = self.cfg.strut.with_valves(Some(a5), Some(a7), f.rho, f.cd, f.nu, f.re_t, f.path, k);
         (orifice_damping(p.a1, p.r_a, p.qt_a, v_rel) + orifice_damping(p.a2, p.r_b, p.qt_b, v_rel)) / k
     }
+    fn with_pump(mut self, flows: &[f64]) -> SpatialModel {
+        for (j, q) in flows.iter().enumerate().take(2) {
+            self.cfg.circuit[j].q_in = *q;
+        }
+        self
+    }
+    fn strut_levels(&self, y: &[f64], out: &mut [(f64, f64)]) {
+        let (k, d) = (self.kin(y), self.design());
+        let p = &self.cfg.strut;
+        for (j, o) in out.iter_mut().enumerate().take(2) {
+            let s = super::placement::cylinder_travel(&k.cyl_top[j], &k.cyl_bot[j], &d.cyl_top[j], &d.cyl_bot[j]).0;
+            *o = (s, crate::elements::strut::gas_pressure(p.p_a0, p.v_a0, p.n, y[Y_VA[j]]));
+        }
+    }
 }

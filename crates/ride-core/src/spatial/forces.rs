@@ -48,6 +48,9 @@ pub struct SForces {
     /// Lift-rod tension [N] and the derivative of the rod length by the hitch angle [m/rad].
     pub lift: f64,
     pub lift_slope: f64,
+    /// The front load on the chassis [N] (down; half at each cylinder's top;
+    /// [`crate::config::Config::front_load`]).
+    pub front_load: f64,
     /// Sway restraint force on the lower links (minus on the implement), lateral [N].
     pub sway: f64,
     /// Cylinders (L, R) and the two circuits (L, R).
@@ -83,6 +86,7 @@ impl SpatialModel {
         let mut s = [0.0; 2];
         let mut sdot = [0.0; 2];
         if sw.front_suspension {
+            f.front_load = c.c.front_load.at(t).0;
             for j in 0..2 {
                 (s[j], sdot[j]) = cylinder_travel(&k.cyl_top[j], &k.cyl_bot[j], &d.cyl_top[j], &d.cyl_bot[j]);
             }
@@ -99,7 +103,8 @@ impl SpatialModel {
         };
         if let (Some(h), Some(h0)) = (&k.hitch, &d.hitch) {
             let rate = h.lift_slope * y[NQ + QPSI];
-            f.lift = lift::tension(self.pre.lift, c.c.k_l, c.c.c_l, h.lift_length - h0.lift_length, rate);
+            let (d, d_rate) = c.c.lift_stroke.at(t);
+            f.lift = lift::tension(self.pre.lift, c.c.k_l, c.c.c_l, h.lift_length - h0.lift_length + d, rate + d_rate);
             f.lift_slope = h.lift_slope;
             f.sway = self.sway_force(&h.b_link, &h.b_imp, &h0.b_link, &h0.b_imp);
         }
@@ -144,7 +149,7 @@ impl SpatialModel {
         let p = &self.cfg.strut;
         let cross = self.cfg.ssw.cross_connected;
         let rod = |j: usize| if cross { 1 - j } else { j };
-        let circ: [Circuit; 2] = core::array::from_fn(|j| circuit(&self.cfg.circuit[j], p.a1 * sdot[j], p.a2 * sdot[rod(j)], y[Y_VA[j]], y[Y_VB[j]], chambers(y, lock, j), q_9[j]));
+        let circ: [Circuit; 2] = core::array::from_fn(|j| circuit(&self.cfg.circuit[j], p.a1 * sdot[j] + self.cfg.circuit[j].q_in, p.a2 * sdot[rod(j)], y[Y_VA[j]], y[Y_VB[j]], chambers(y, lock, j), q_9[j]));
         let cyl = core::array::from_fn(|j| {
             let stop = match lock {
                 Some(r) => held_stop(r, j),

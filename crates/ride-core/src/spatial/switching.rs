@@ -126,7 +126,7 @@ impl SpatialModel {
         core::array::from_fn(|j| {
             let p = &c.circuit[j];
             let rod = if cross { 1 - j } else { j };
-            circuit_switches_at(p, p.a1 * sdot[j], p.a2 * sdot[rod], y[Y_VA[j]], y[Y_VB[j]], y[Y_C1[j]], y[Y_C2[j]])
+            circuit_switches_at(p, p.a1 * sdot[j] + p.q_in, p.a2 * sdot[rod], y[Y_VA[j]], y[Y_VB[j]], y[Y_C1[j]], y[Y_C2[j]])
         })
     }
 

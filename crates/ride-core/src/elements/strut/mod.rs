@@ -77,6 +77,10 @@ pub struct StrutParams {
     /// Cavity volume [m^3] below which a chamber counts as full ([`CAVITY_CLOSED`] for the
     /// planar strut; a scaled strut's scaled with its volumes, [`StrutParams::scaled`]).
     pub c_closed: f64,
+    /// Oil a levelling pump delivers into chamber 1 [m^3/s] (negative: drained to the tank;
+    /// 0 without level control): chamber 1's continuity is A_1 sdot + q_in = q_A + q_9, so it
+    /// adds to the chamber's displacement rate wherever that enters the circuit.
+    pub q_in: f64,
 }
 
 /// Everything the strut computes at one instant.
@@ -128,7 +132,7 @@ pub fn evaluate_with(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: 
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub fn evaluate_chambers(p: &StrutParams, s: f64, sdot: f64, v_a: f64, v_b: f64, z: f64, ch: Chambers, stop: Stop, dir: f64, held: bool, q_9: Option<f64>) -> StrutState {
-    let h = circuit(p, p.a1 * sdot, p.a2 * sdot, v_a, v_b, ch, q_9);
+    let h = circuit(p, p.a1 * sdot + p.q_in, p.a2 * sdot, v_a, v_b, ch, q_9);
     let f_hyd = h.p1 * p.a1 - h.p2 * p.a2;
     let (f_fric, f_stop, dz) = seal_and_stop(p, s, sdot, z, stop, dir, held);
     StrutState { p_a: h.p_a, p_b: h.p_b, p1: h.p1, p2: h.p2, q_a: h.q_a, q_b: h.q_b, q_9: h.q_9, f_hyd, f_fric, f_stop, force: f_hyd + f_fric + f_stop, dz, dc1: h.dc1, dc2: h.dc2 }
@@ -199,7 +203,7 @@ pub fn seal_and_stop(p: &StrutParams, s: f64, sdot: f64, z: f64, stop: Stop, dir
 /// `c1`, `c2` [m^3], without the rest of the strut (the switching functions of a model).
 #[inline(always)]
 pub fn chamber_switches_at(p: &StrutParams, sdot: f64, v_a: f64, v_b: f64, c1: f64, c2: f64) -> (f64, f64) {
-    circuit_switches_at(p, p.a1 * sdot, p.a2 * sdot, v_a, v_b, c1, c2)
+    circuit_switches_at(p, p.a1 * sdot + p.q_in, p.a2 * sdot, v_a, v_b, c1, c2)
 }
 
 /// [`chamber_switches_at`] of a circuit at chamber rates `a1`, `a2` [m^3/s] ([`circuit`]).
@@ -273,6 +277,7 @@ impl StrutParams {
             k_stop: self.k_stop * k,
             c_stop: self.c_stop * k,
             c_closed: self.c_closed * k,
+            q_in: self.q_in * k,
             ..*self
         }
     }
@@ -293,7 +298,7 @@ fn test_params(a9: f64) -> StrutParams {
         qt_9: if a9 > 0.0 { transition_flow(10.0, 32e-6, a9) } else { 0.0 },
         f_c: 100.0, f_s: 220.0, v_s: 0.003, f_v: 2.0, v_eps: 1e-3, friction: true, viscous_even: false,
         lugre: true, sigma0: 1e6, sigma1: 1e3,
-        travel_c: 0.045, travel_e: 0.045, k_stop: 2e6, c_stop: 2e3, p_cav: 5e3, c_closed: CAVITY_CLOSED,
+        travel_c: 0.045, travel_e: 0.045, k_stop: 2e6, c_stop: 2e3, p_cav: 5e3, c_closed: CAVITY_CLOSED, q_in: 0.0,
     }
 }
 

@@ -33,7 +33,7 @@ pub fn lugre_implicit(p: &StrutParams, sdot: f64, c: f64, g: f64, dir: f64) -> f
 /// g = 0 returns (c_A, c_B). `None` when the volumes admit no solution with both positive (a
 /// stage far outside the physical range) or g < 0.
 pub fn gas_volumes_implicit(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f64, guess: f64) -> Option<(f64, f64)> {
-    gas_volumes_implicit_rates(p, p.a1 * sdot, p.a2 * sdot, c_a, c_b, g, guess)
+    gas_volumes_implicit_rates(p, p.a1 * sdot + p.q_in, p.a2 * sdot, c_a, c_b, g, guess)
 }
 
 /// [`gas_volumes_implicit`] for a circuit with the chamber displacement rates `a1` (out of
@@ -88,7 +88,7 @@ pub fn gas_volumes_implicit_rates(p: &StrutParams, a1: f64, a2: f64, c_a: f64, c
 /// equation on (0, inf), solved by regula falsi (Illinois) on a bracket about the known part to
 /// 1e-12 of it. None for g < 0 or a bracket not found.
 pub fn gas_volumes_implicit_cavitating(p: &StrutParams, sdot: f64, c_a: f64, c_b: f64, g: f64, cav1: bool, cav2: bool) -> Option<(f64, f64)> {
-    gas_volumes_implicit_cavitating_rates(p, p.a1 * sdot, p.a2 * sdot, c_a, c_b, g, cav1, cav2)
+    gas_volumes_implicit_cavitating_rates(p, p.a1 * sdot + p.q_in, p.a2 * sdot, c_a, c_b, g, cav1, cav2)
 }
 
 /// [`gas_volumes_implicit_cavitating`] for a circuit with the chamber displacement rates `a1`
@@ -197,7 +197,7 @@ pub const STAGE_FLOW_MIN_G: f64 = 1e-5;
 /// [`valve9_flow`](super::valve9_flow)) with valve 9 closed or for g below [`STAGE_FLOW_MIN_G`].
 #[inline]
 pub fn stage_valve9_flow(p: &StrutParams, sdot: f64, c_a: f64, v_a: f64, g: f64) -> Option<f64> {
-    stage_valve9_flow_rates(p, p.a1 * sdot, c_a, v_a, g)
+    stage_valve9_flow_rates(p, p.a1 * sdot + p.q_in, c_a, v_a, g)
 }
 
 /// [`stage_valve9_flow`] for a circuit whose chamber 1 delivers `a1` [m^3/s].

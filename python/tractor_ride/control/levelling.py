@@ -1,0 +1,125 @@
+"""Level control and load changes during a run (docs/model.md section 16).
+
+:class:`Levelling` is the levelling circuit of a level-controlled front axle: a pump that
+delivers oil into chamber 1 of the strut, or drains it to the tank, until the strut is back at
+its level (its compression at the design pose) after a load change. The changes during a run:
+:class:`Lift`, the implement lifted (or lowered) on the hitch by a stroke of the lift
+cylinder, and :class:`FrontLoad`, a load on the chassis at the front axle (a front loader's
+load, front ballast).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..errors import ParameterError
+from ..units import to_si
+
+__all__ = ["Levelling", "Lift", "FrontLoad"]
+
+
+def _finite(value, dimension, name, positive=True, allow_zero=False):
+    v = to_si(value, dimension, name)
+    ok = math.isfinite(v) and (not positive or v > 0 or (allow_zero and v == 0))
+    if not ok:
+        raise ParameterError(f"{name} = {value!r}: must be finite"
+                             + (" and >= 0" if allow_zero else " and > 0" if positive else ""))
+    return v
+
+
+@dataclass(frozen=True)
+class Levelling:
+    """A levelling circuit: the pump starts when the sensed strut compression leaves the dead
+    band, pumps oil in (compressed) or out (extended) at its flow, and stops when the strut
+    crosses its level; no oil goes in while accumulator A is at the relief pressure.
+
+    Parameters
+    ----------
+    flow : float or str
+        Pump flow [m^3/s] of the axle ("1 L/min"; default 1 L/min: the 12 mm a 3-kN load
+        compresses the CF700 strut are levelled in about 2 s); the spatial model's two
+        cylinders share it.
+    dead_band : float or str
+        Half-width of the dead band on the strut's compression [m] (default 5 mm).
+    cutoff : float or str
+        Cut-off of the first-order low-pass on the position sensor [Hz] (default 1 Hz: the
+        level control answers loads, not the road).
+    relief : float or str
+        Relief pressure [Pa] (default 18 MPa).
+    rate : float or str
+        Updates per second [Hz] of a run with level control only (default 100; with a
+        controller, the controller's rate).
+    """
+
+    flow: float | str = "1 L/min"
+    dead_band: float | str = "5 mm"
+    cutoff: float | str = 1.0
+    relief: float | str = "18 MPa"
+    rate: float | str = 100.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "flow", _finite(self.flow, "flow", "flow"))
+        object.__setattr__(self, "dead_band", _finite(self.dead_band, "length", "dead_band", allow_zero=True))
+        object.__setattr__(self, "cutoff", _finite(self.cutoff, "frequency", "cutoff"))
+        object.__setattr__(self, "relief", _finite(self.relief, "pressure", "relief"))
+        object.__setattr__(self, "rate", _finite(self.rate, "frequency", "rate"))
+
+    def core(self) -> dict[str, float]:
+        """The circuit for the core [SI]."""
+        return {"flow": self.flow, "band": self.dead_band, "cutoff": self.cutoff,
+                "relief": self.relief}
+
+
+@dataclass(frozen=True)
+class Lift:
+    """The implement lifted on the hitch during a run: the lift cylinder shortens the rod by
+    ``stroke`` at a constant rate from ``at`` over ``duration`` (a negative stroke lowers it).
+
+    Parameters
+    ----------
+    at : float or str
+        Start [s] >= 0.
+    stroke : float or str
+        Shortening of the lift rod [m] (default 50 mm).
+    duration : float or str
+        Time the stroke takes [s] >= 0 (default 2 s; 0: a step).
+    """
+
+    at: float | str = 5.0
+    stroke: float | str = "50 mm"
+    duration: float | str = 2.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "at", _finite(self.at, "time", "at", allow_zero=True))
+        object.__setattr__(self, "stroke", _finite(self.stroke, "length", "stroke", positive=False))
+        object.__setattr__(self, "duration", _finite(self.duration, "time", "duration", allow_zero=True))
+        if abs(self.stroke) > 0.5:
+            raise ParameterError(f"stroke = {self.stroke!r} m: a lift rod's stroke is at most 0.5 m")
+
+
+@dataclass(frozen=True)
+class FrontLoad:
+    """A vertical load on the chassis at the front axle during a run (down; a front loader's
+    load or front ballast), rising at a constant rate from ``at`` over ``duration``. It acts
+    where the strut meets the chassis (each spatial cylinder's top, half each), so it needs the
+    front suspension.
+
+    Parameters
+    ----------
+    at : float or str
+        Start [s] >= 0.
+    force : float or str
+        The load [N] (negative: the chassis unloaded, a load set down).
+    duration : float or str
+        Time the load takes to build [s] >= 0 (default 1 s; 0: a step).
+    """
+
+    at: float | str = 5.0
+    force: float | str = "2 kN"
+    duration: float | str = 1.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "at", _finite(self.at, "time", "at", allow_zero=True))
+        object.__setattr__(self, "force", _finite(self.force, "force", "force", positive=False))
+        object.__setattr__(self, "duration", _finite(self.duration, "time", "duration", allow_zero=True))

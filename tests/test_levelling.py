@@ -1,0 +1,112 @@
+"""Level control and the changes during a run (tr.control.Levelling, Lift, FrontLoad;
+docs/model.md section 16): the pump's oil conserved in the circuit, the level restored with the
+gas volume of the gas law, both assemblies, the relief, the lift stroke."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import tractor_ride as tr
+from tractor_ride import control
+from tractor_ride.errors import ModelError, ParameterError
+
+FLAT = tr.road.flat(100.0)
+LOAD = control.FrontLoad(at=5.0, force="3 kN", duration=1.0)
+RUN = dict(case="IV", duration=30.0, fs=100.0)
+
+
+@pytest.fixture(scope="module")
+def levelled():
+    return tr.simulate(None, FLAT, 2.0, levelling=control.Levelling(), events=[LOAD], **RUN)
+
+
+def test_without_level_control_the_load_compresses_the_strut():
+    res = tr.simulate(None, FLAT, 2.0, events=[LOAD], **RUN)
+    s = res["strut_deflection"]
+    # 3 kN more on the strut over its stiffness at rest: about 12 mm (the gas spring's rate
+    # with valve 9 closed; docs/validation.md)
+    assert 0.010 < s[-1] < 0.014
+    assert res["strut_force"][-1] - res["strut_force"][0] == pytest.approx(3000.0, rel=0.02)
+
+
+def test_the_pump_oil_stays_in_the_circuit(levelled):
+    # reference: conservation of the oil on chamber 1's side, -A_1 ds - dV_A = the pumped volume
+    p = levelled.meta["params"]
+    a1 = math.pi * p["strut.piston_diameter"] ** 2 / 4
+    ch, rec = levelled.channels, levelled.control
+    pumped = float(np.sum(rec.pump["strut"]) / 100.0)  # the flow over each 10-ms period
+    moved = -a1 * (ch["strut_deflection"][-1] - ch["strut_deflection"][0]) \
+        - (ch["accumulator_a_volume"][-1] - ch["accumulator_a_volume"][0])
+    assert pumped > 0 and moved == pytest.approx(pumped, rel=1e-6)
+
+
+def test_the_level_is_restored_with_the_gas_volume_of_the_gas_law(levelled):
+    p = levelled.meta["params"]
+    ch, rec = levelled.channels, levelled.control
+    # back within the dead band, the pump stopped for the last 15 s
+    assert abs(ch["strut_deflection"][-1]) < 0.005
+    assert np.all(rec.pump["strut"][rec.time > 15.0] == 0.0)
+    # reference: at rest p_1 = p_A, so p_A A_1 - p_B A_2 = the strut's hydraulic force, and
+    # the gas follows p V^n = p_0 V_0^n from the rest state
+    d, dr = p["strut.piston_diameter"], p["strut.rod_diameter"]
+    a1, a2 = math.pi * d ** 2 / 4, math.pi * (d ** 2 - dr ** 2) / 4
+    p_a = (ch["strut_hydraulic_force"][-1] + ch["accumulator_b_pressure"][-1] * a2) / a1
+    v_a = ch["accumulator_a_volume"][0] * (ch["accumulator_a_pressure"][0] / p_a) ** (1 / p["strut.polytropic_exponent"])
+    assert ch["accumulator_a_volume"][-1] == pytest.approx(v_a, rel=1e-4)
+    # the levelling time: the oil to pump over the pump's flow, plus the sensor's lag
+    on = rec.time[rec.pump["strut"] != 0]
+    assert on[-1] - on[0] == pytest.approx(float(np.sum(rec.pump["strut"]) / 100.0) / (1e-3 / 60), abs=0.011)
+    assert 5.0 < on[0] < 6.0 and on[-1] - on[0] < 3.0
+
+
+def test_the_spatial_model_levels_both_cylinders():
+    two = tr.road.iso8608_two_track("A", length=100.0, seed=1)
+    res = tr.simulate(None, two, 2.0, model="spatial", levelling=control.Levelling(), events=[LOAD], **RUN)
+    rec = res.control
+    left, right = (float(np.sum(rec.pump[c]) / 100.0) for c in ("left", "right"))
+    planar = float(np.sum(tr.simulate(None, FLAT, 2.0, levelling=control.Levelling(), events=[LOAD], **RUN).control.pump["strut"]) / 100.0)
+    # one pump for the axle: each cylinder's circuit takes about half the planar strut's oil
+    assert left + right == pytest.approx(planar, rel=0.1)
+    assert left == pytest.approx(right, rel=0.1)
+    assert abs(rec.level["left"][-1]) < 0.005 and abs(rec.level["right"][-1]) < 0.005
+
+
+def test_the_relief_stops_the_pump():
+    low = control.Levelling(relief="12 MPa")  # below the pressure the load needs (13.3 MPa)
+    res = tr.simulate(None, FLAT, 2.0, levelling=low, events=[LOAD], **RUN)
+    q = res.control.pump["strut"]
+    assert np.any(res.control.level["strut"] > 0.005)  # it was asked to level ...
+    assert np.all(q <= 0.0) and res["strut_deflection"][-1] > 0.010  # ... and pumped nothing in
+
+
+def test_a_lift_stroke_raises_the_links_and_keeps_the_rod_load():
+    lift = control.Lift(at=5.0, stroke="50 mm", duration=2.0)
+    res = tr.simulate(None, FLAT, 2.0, events=[lift], **RUN)
+    psi = res.states["lower_link_angle"]
+    assert psi[0] == 0.0 and psi[-1] < -0.1  # the links rotate (raised)
+    # the rod carries the same static load before and after
+    assert res["lift_rod_force"][-1] == pytest.approx(res["lift_rod_force"][0], rel=1e-3)
+    # with level control both assemblies run the lift
+    for model, road in (("planar", FLAT), ("spatial", tr.road.iso8608_two_track("A", length=100.0, seed=1))):
+        r = tr.simulate(None, road, 2.0, model=model, levelling=control.Levelling(),
+                        events=[lift], **RUN)
+        assert r.meta["events"][0]["Lift"]["stroke"] == 0.05 and r.control.pump
+
+
+def test_levelling_and_events_are_refused_where_they_cannot_act():
+    with pytest.raises(ModelError, match="no strut to level"):
+        tr.simulate(None, FLAT, 2.0, case="II", duration=3.0, levelling=control.Levelling())
+    with pytest.raises(ModelError, match="needs the implement"):
+        tr.simulate(None, FLAT, 2.0, case="II", duration=3.0, events=[control.Lift()])
+    with pytest.raises(ModelError, match="front suspension"):
+        tr.simulate(None, FLAT, 2.0, case="III", duration=3.0, events=[control.FrontLoad()])
+    with pytest.raises(ModelError, match="one of each"):
+        tr.simulate(None, FLAT, 2.0, duration=3.0, events=[control.Lift(), control.Lift()])
+    with pytest.raises(ParameterError, match="flow"):
+        control.Levelling(flow=0)
+    with pytest.raises(ParameterError, match="stroke"):
+        control.Lift(stroke="1 m")
+    assert control.Levelling(flow="6 L/min").flow == pytest.approx(1e-4)
