@@ -754,3 +754,22 @@ def test_control_options_are_checked(tmp_path, capsys):
                        "--out", tmp_path / "c")
     assert_one_line_error(code, err, expected_code=2, contains="MIN,MAX")
     assert not (tmp_path / "b").exists()  # a failed command leaves no empty folder
+
+
+def test_simulate_with_level_control_and_a_front_load(tmp_path, capsys):
+    out = tmp_path / "lev"
+    code, _, err = run(capsys, "simulate", "--road", "iso8608:A:100:1", "--duration", "20",
+                       "--levelling", "--pump-flow", "2 L/min", "--front-load", "5 s,3 kN,1 s",
+                       "--no-figures", "--out", out)
+    assert code == 0, err
+    table = pd.read_csv(out / "simulate_control.csv", index_col=0)
+    q = table["pump flow strut [L/min]"]
+    assert q.max() == pytest.approx(2.0) and (q[table.index < 5.0] == 0).all()
+    manifest = tomllib.loads((out / "simulate_manifest.toml").read_text())
+    inputs = manifest["manifest"]["inputs"]
+    assert "control" not in inputs and inputs["levelling"]["flow"] == pytest.approx(2e-3 / 60)
+    assert inputs["events"][0]["FrontLoad"]["force"] == 3000.0
+    code, _, err = run(capsys, "simulate", *SHORT, "--front-load", "5 s", "--out", tmp_path / "x")
+    assert_one_line_error(code, err, expected_code=2, contains="AT,FORCE")
+    code, _, err = run(capsys, "simulate", *SHORT, "--pump-flow", "1 L/min", "--out", tmp_path / "y")
+    assert_one_line_error(code, err, expected_code=2, contains="needs --levelling")

@@ -155,7 +155,7 @@ def run_inputs(meta: Mapping[str, Any]) -> dict[str, Any]:
         "valve9_area": meta.get("valve9_area"), "duration": meta.get("duration"),
         "fs": meta.get("fs"), "switches": meta.get("switches"), "road": meta.get("road_info"),
         "solver": {"options": given, "used": used},
-        **({"control": meta["control"]} if meta.get("control") is not None else {}),
+        **{k: meta[k] for k in ("control", "levelling", "events") if meta.get(k) is not None},
         "version": meta.get("version"), "created": meta.get("created"),
     })
 

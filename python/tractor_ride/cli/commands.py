@@ -76,6 +76,38 @@ def _control(args):
                            rate=_value(args.control_rate) if args.control_rate else 500.0)
 
 
+def _levelling(args):
+    """The tr.control.Levelling of --levelling, or None."""
+    from .. import control
+    from ..errors import UsageError
+
+    if not args.levelling:
+        if args.pump_flow is not None:
+            raise UsageError("--pump-flow needs --levelling")
+        return None
+    return control.Levelling(**({"flow": _value(args.pump_flow)} if args.pump_flow else {}))
+
+
+def _events(args):
+    """The changes during the run of --lift and --front-load."""
+    from .. import control
+    from ..errors import UsageError
+
+    out = []
+    for opt, cls, size in (("lift", control.Lift, "stroke"), ("front_load", control.FrontLoad, "force")):
+        text = getattr(args, opt, None)
+        if text is None:
+            continue
+        parts = [p.strip() for p in text.split(",")]
+        if len(parts) not in (2, 3):
+            raise UsageError(f"--{opt.replace('_', '-')} {text!r}: give AT,{size.upper()}[,DURATION]")
+        kw = {"at": _value(parts[0]), size: _value(parts[1])}
+        if len(parts) == 3:
+            kw["duration"] = _value(parts[2])
+        out.append(cls(**kw))
+    return out or None
+
+
 def _control_table(record):
     """The control record as a table indexed by the update time [s]."""
     import pandas as pd
@@ -83,6 +115,8 @@ def _control_table(record):
     data = {f"{k} command [-]": v for k, v in record.commands.items()}
     data.update({f"{k} position [-]": v for k, v in record.positions.items()})
     data.update({f"{k} [{'m/s^2' if k.startswith('a_') else 'm/s'}]": v for k, v in record.signals.items()})
+    data.update({f"pump flow {k} [L/min]": v * 6e4 for k, v in record.pump.items()})
+    data.update({f"sensed compression {k} [mm]": v * 1e3 for k, v in record.level.items()})
     return pd.DataFrame(data, index=pd.Index(record.time, name="time [s]"))
 
 
@@ -96,7 +130,8 @@ def cmd_simulate(args) -> int:
     kw = _run_kwargs(args)
     res = tr.simulate(params, kw["road"], speed=kw["speed"], case=args.case or "IV",
                       valve9=_valve9(args.valve9), duration=kw["duration"], fs=kw["fs"],
-                      model=_model(args), control=_control(args))
+                      model=_model(args), control=_control(args), levelling=_levelling(args),
+                      events=_events(args))
     table = _metrics_table(res.comfort())
     _print_table(args, table, f"case {res.meta['case']}, {res.meta['speed']:g} m/s, "
                               f"{res.time[-1]:.1f} s on {kw['road'].name}:")

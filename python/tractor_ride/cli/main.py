@@ -111,6 +111,18 @@ OPTIONS = {
                                 "diameters '1.1 mm,5 mm'); default 1-20 mm^2")),
     "valve_bandwidth": ("control options", ["--valve-bandwidth"], dict(
         metavar="F", help="the valves' bandwidth ('20 Hz'); default 20 Hz")),
+    "levelling": ("control options", ["--levelling"], dict(
+        action="store_true", help="level control: a pump keeps the strut at its level "
+                                  "(docs/model.md section 16); needs case IV")),
+    "pump_flow": ("control options", ["--pump-flow"], dict(
+        metavar="Q", help="the levelling pump's flow ('1 L/min'); default 1 L/min")),
+    "lift": ("control options", ["--lift"], dict(
+        metavar="AT,STROKE[,DURATION]", help="the implement lifted during the run: the lift rod "
+        "shortened by STROKE from AT over DURATION ('5 s,50 mm,2 s'; negative lowers it); "
+        "needs cases III or IV")),
+    "front_load": ("control options", ["--front-load"], dict(
+        metavar="AT,FORCE[,DURATION]", help="a load on the chassis at the front axle during the "
+        "run ('5 s,3 kN,1 s'; a front loader's load, ballast); needs case IV")),
     "out": ("output options", ["--out"], dict(
         metavar="DIR", help="output folder; default out/<command>. Files are named after the "
                             "command, so commands can share a folder")),
@@ -137,7 +149,8 @@ OPTIONS = {
 
 RUN = ("params", "road", "speed", "case", "model", "valve9", "duration", "fs")
 CONTROL = ("control", "control_gain", "control_alpha", "control_on_off", "control_command",
-           "control_rate", "valve_area", "valve_bandwidth")
+           "control_rate", "valve_area", "valve_bandwidth", "levelling", "pump_flow", "lift",
+           "front_load")
 OUT = ("out", "format", "quiet", "figures")
 PARALLEL = ("cluster", "jobs", "retry")
 STUDY = OUT + ("replace",) + PARALLEL
