@@ -324,6 +324,16 @@ fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &M::Road, o:
     Ok(d)
 }
 
+/// A run with the valves held at the passive law's command, in one piece (no loop).
+fn held<'py, M: RideModel>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOptions, spec: &ControlSpec, law: Law) -> PyResult<Bound<'py, PyDict>> {
+    let Law::Passive { command } = law else { return Err(PyValueError::new_err("fixed valves need the passive law")) };
+    let (v5, v7) = spec.valves.ok_or_else(|| PyValueError::new_err("fixed valves need the valves"))?;
+    let areas = vec![(v5.area(command), v7.area(command)); m.n_circuits().max(1)];
+    let mv = m.with_valves(&areas).ok_or_else(|| PyValueError::new_err("a controlled run needs the front suspension (case IV) with its orifice losses on"))?;
+    let res = py.detach(|| run_from(&mv, r, o, &mv.initial_state())).map_err(solve_err)?;
+    result_dict(py, res, effective_h_max(&mv, o))
+}
+
 #[pymethods]
 impl CoreModel {
     /// `readings`: `reading.<name>` -> choice (docs/model.md section 11); missing ones keep the
@@ -674,30 +684,11 @@ impl CoreModel {
         let level = levelling.as_ref().map(self::levelling).transpose()?;
         let law = control_law(law, &gains)?;
         let sensors = SensorSpec { cutoff: sensor_cutoff, delay: sensor_delay, noise: noise.map(|a| a.as_slice().map(|s| s.to_vec())).transpose()?.unwrap_or_default() };
-        let no_valves = || PyValueError::new_err("a controlled run needs the front suspension (case IV) with its orifice losses on");
         match (&self.core, &road) {
-            (Core::Planar(m), Road::Planar(r)) => {
-                if fixed {
-                    let Law::Passive { command } = law else { return Err(PyValueError::new_err("fixed valves need the passive law")) };
-                    let (v5, v7) = spec.valves.ok_or_else(|| PyValueError::new_err("fixed valves need the valves"))?;
-                    let areas = vec![(v5.area(command), v7.area(command)); m.n_circuits().max(1)];
-                    let mv = m.with_valves(&areas).ok_or_else(no_valves)?;
-                    let res = py.detach(|| run_from(&mv, r, &o, &mv.initial_state())).map_err(solve_err)?;
-                    return result_dict(py, res, effective_h_max(&mv, &o));
-                }
-                controlled(py, m, r, &o, &spec, level, law, sensors, controller)
-            }
-            (Core::Spatial(m), Road::Spatial(r)) => {
-                if fixed {
-                    let Law::Passive { command } = law else { return Err(PyValueError::new_err("fixed valves need the passive law")) };
-                    let (v5, v7) = spec.valves.ok_or_else(|| PyValueError::new_err("fixed valves need the valves"))?;
-                    let areas = vec![(v5.area(command), v7.area(command)); 2];
-                    let mv = m.with_valves(&areas).ok_or_else(no_valves)?;
-                    let res = py.detach(|| run_from(&mv, r, &o, &mv.initial_state())).map_err(solve_err)?;
-                    return result_dict(py, res, effective_h_max(&mv, &o));
-                }
-                controlled(py, m, r, &o, &spec, level, law, sensors, controller)
-            }
+            (Core::Planar(m), Road::Planar(r)) if fixed => held(py, m, r, &o, &spec, law),
+            (Core::Spatial(m), Road::Spatial(r)) if fixed => held(py, m, r, &o, &spec, law),
+            (Core::Planar(m), Road::Planar(r)) => controlled(py, m, r, &o, &spec, level, law, sensors, controller),
+            (Core::Spatial(m), Road::Spatial(r)) => controlled(py, m, r, &o, &spec, level, law, sensors, controller),
             _ => unreachable!(),
         }
     }

@@ -65,22 +65,12 @@ class Passive(Law):
 
 
 @dataclass(frozen=True)
-class Skyhook(Law):
-    """Skyhook damping (Karnopp, Crosby and Harwood 1974): the force ``-gain v_body`` of a
-    damper to the sky where the strut can give it (``v_body v_rel > 0``), the least damping
-    elsewhere; ``on_off`` the most damping instead of the ratio ``gain v_body / v_rel``.
-
-    Parameters
-    ----------
-    gain : float or str
-        c_sky [N s/m], the planar strut's (the whole axle).
-    on_off : bool
-        The two-state variant.
-    """
+class _GainLaw(Law):
+    """A law of one gain [N s/m] and its two-state variant (:class:`Skyhook`,
+    :class:`Groundhook`)."""
 
     gain: float | str = 4000.0
     on_off: bool = False
-    name = "skyhook"
 
     def __post_init__(self):
         object.__setattr__(self, "gain", _gain(self.gain, "gain"))
@@ -91,28 +81,36 @@ class Skyhook(Law):
 
 
 @dataclass(frozen=True)
-class Groundhook(Law):
+class Skyhook(_GainLaw):
+    """Skyhook damping (Karnopp, Crosby and Harwood 1974): the force ``-gain v_body`` of a
+    damper to the sky where the strut can give it (``v_body v_rel > 0``), the least damping
+    elsewhere; ``on_off`` the most damping instead of the ratio ``gain v_body / v_rel``.
+
+    Parameters
+    ----------
+    gain : float or str
+        c_sky [N s/m], the planar strut's (the whole axle); default 4 kN s/m.
+    on_off : bool
+        The two-state variant.
+    """
+
+    name = "skyhook"
+
+
+@dataclass(frozen=True)
+class Groundhook(_GainLaw):
     """Groundhook damping (Valasek et al. 1997): the force ``-gain v_axle`` on the axle where
     the strut can give it (``-v_axle v_rel > 0``): road holding.
 
     Parameters
     ----------
     gain : float or str
-        c_gnd [N s/m].
+        c_gnd [N s/m]; default 4 kN s/m.
     on_off : bool
         The two-state variant.
     """
 
-    gain: float | str = 4000.0
-    on_off: bool = False
     name = "groundhook"
-
-    def __post_init__(self):
-        object.__setattr__(self, "gain", _gain(self.gain, "gain"))
-        _flag(self.on_off, "on_off")
-
-    def gains(self):
-        return {"gain": self.gain, "on_off": float(self.on_off)}
 
 
 @dataclass(frozen=True)
