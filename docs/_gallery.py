@@ -20,6 +20,7 @@ ORDER = [
     "read_report.py",
     "paper_study.py",
     "spatial_two_tracks.py",
+    "control_front_axle.py",
 ]
 
 BUILD = Path(__file__).resolve().parent / "_build" / "examples"
