@@ -754,6 +754,14 @@ def test_control_options_are_checked(tmp_path, capsys):
                        "--out", tmp_path / "c")
     assert_one_line_error(code, err, expected_code=2, contains="MIN,MAX")
     assert not (tmp_path / "b").exists()  # a failed command leaves no empty folder
+    # an option the law does not take is refused, not ignored
+    for law, opt in (("add", ["--control-gain", "5000"]), ("passive", ["--control-gain", "5000"]),
+                     ("skyhook", ["--control-alpha", "0.5"]), ("add", ["--control-on-off"])):
+        code, _, err = run(capsys, "simulate", *SHORT, "--control", law, *opt, "--out", tmp_path / "d")
+        assert_one_line_error(code, err, expected_code=2, contains="does not apply")
+    code, _, err = run(capsys, "simulate", *SHORT, "--control", "skyhook", "--control-rate", "1e9",
+                       "--out", tmp_path / "e")
+    assert_one_line_error(code, err, contains="10000 Hz")
 
 
 def test_simulate_with_level_control_and_a_front_load(tmp_path, capsys):

@@ -77,9 +77,13 @@ def test_the_valves_follow_their_lag_and_the_commands_their_limits():
         c, u = rec.commands[v], rec.positions[v]
         assert np.all((c >= 0) & (c <= 1)) and np.all((u >= 0) & (u <= 1))
         assert c.min() < 0.5 < c.max()  # the law acts
-        # reference: the first-order lag's exact response over one period to the held command
-        want = c[:-1] + (u[:-1] - c[:-1]) * math.exp(-2 * math.pi * 10.0 * h)
-        np.testing.assert_allclose(u[1:], want, rtol=0, atol=1e-13)
+        # reference: the lag tau u' = c - u integrated numerically over each period (200
+        # explicit Euler substeps of the held command, an error of 1e-3 of a step at most)
+        tau, n = 1.0 / (2 * math.pi * 10.0), 200
+        x = u[:-1].copy()
+        for _ in range(n):
+            x += (h / n) * (c[:-1] - x) / tau
+        np.testing.assert_allclose(u[1:], x, rtol=0, atol=2e-3)
 
 
 def test_a_dead_time_delays_the_valves_by_whole_periods():
@@ -120,9 +124,8 @@ def test_the_spatial_model_controls_its_cylinders_apart():
     assert set(rec.commands) == {"valve5_left", "valve7_left", "valve5_right", "valve7_right"}
     assert np.all(rec.positions["valve5_right"][1:] > rec.positions["valve5_left"][1:])
     # the shut cylinder strokes less than the open one
-    left = np.std(res["front_left_cylinder_deflection"]) if "front_left_cylinder_deflection" in res.channels else None
     sig = rec.signals
-    assert np.std(sig["v_rel_left"]) < np.std(sig["v_rel_right"]), left
+    assert np.std(sig["v_rel_left"]) < 0.8 * np.std(sig["v_rel_right"])
 
 
 def test_the_laws_run_on_both_assemblies_and_change_the_ride():
@@ -134,6 +137,11 @@ def test_the_laws_run_on_both_assemblies_and_change_the_ride():
             m = tr.simulate(None, road, 2.0, model=model, control=law, **RUN).comfort()
             assert all(math.isfinite(v) for v in m.values())
             assert m["strut_deflection_rms"] != base["strut_deflection_rms"], (model, law)
+        # the direction: a skyhook of 16 kN s/m lowers the seat's and the strut's motion
+        # (measured on 200-m roads: seat -4 to -7 %, strut -14 to -22 %; docs/validation.md)
+        sky = tr.simulate(None, road, 2.0, model=model, control=control.Skyhook("16 kN s/m"), **RUN).comfort()
+        assert sky["seat_wk_rms"] < base["seat_wk_rms"], model
+        assert sky["strut_deflection_rms"] < 0.95 * base["strut_deflection_rms"], model
 
 
 def test_controls_are_refused_where_there_is_no_valve_or_a_bad_value():
@@ -158,6 +166,14 @@ def test_controls_are_refused_where_there_is_no_valve_or_a_bad_value():
     # a controller that returns the wrong number of commands
     with pytest.raises(tr.SolverError, match="expected 2"):
         tr.simulate(None, ROAD, 2.0, duration=3.0, control=control.Control(lambda t, s: [0.5]))
+    # a controller that returns NaN: an error, not the stiffest valves
+    with pytest.raises(tr.SolverError, match="non-finite command"):
+        tr.simulate(None, ROAD, 2.0, duration=3.0, control=control.Control(lambda t, s: [math.nan, 0.5]))
+    # rates beyond 10 kHz, simulate_many with a control
+    with pytest.raises(ParameterError, match="10000 Hz"):
+        control.Control(control.Skyhook(), rate=1e9)
+    with pytest.raises(ModelError, match="simulate_many"):
+        tr.simulate_many([None], ROAD, 2.0, duration=3.0, control=control.Skyhook())
     # text with units
     v = control.Valve(area_min="1.2 mm", area_max="20 mm^2", bandwidth="0.02 kHz")
     assert v.area_min == pytest.approx(math.pi * 0.0012 ** 2 / 4) and v.bandwidth == 20.0

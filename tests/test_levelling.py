@@ -56,10 +56,16 @@ def test_the_level_is_restored_with_the_gas_volume_of_the_gas_law(levelled):
     p_a = (ch["strut_hydraulic_force"][-1] + ch["accumulator_b_pressure"][-1] * a2) / a1
     v_a = ch["accumulator_a_volume"][0] * (ch["accumulator_a_pressure"][0] / p_a) ** (1 / p["strut.polytropic_exponent"])
     assert ch["accumulator_a_volume"][-1] == pytest.approx(v_a, rel=1e-4)
-    # the levelling time: the oil to pump over the pump's flow, plus the sensor's lag
+    # the levelling time: the oil the gas law asks for at the level (the gas volume at the
+    # load's pressure with p_B as at rest) over the pump's 1 L/min, and at most 0.3 s more for
+    # the overshoot the 1-Hz sensor lets through (1.3 mm, 0.15 s)
+    p_level = (ch["strut_hydraulic_force"][-1] + ch["accumulator_b_pressure"][0] * a2) / a1
+    v_level = ch["accumulator_a_volume"][0] * (ch["accumulator_a_pressure"][0] / p_level) ** (1 / p["strut.polytropic_exponent"])
+    need = (ch["accumulator_a_volume"][0] - v_level) / (1e-3 / 60)  # [s]
     on = rec.time[rec.pump["strut"] != 0]
-    assert on[-1] - on[0] == pytest.approx(float(np.sum(rec.pump["strut"]) / 100.0) / (1e-3 / 60), abs=0.011)
-    assert 5.0 < on[0] < 6.0 and on[-1] - on[0] < 3.0
+    pumping = on[-1] - on[0] + 0.01
+    assert need < pumping < need + 0.3, (need, pumping)
+    assert 5.0 < on[0] < 6.0
 
 
 def test_the_spatial_model_levels_both_cylinders():
@@ -93,7 +99,8 @@ def test_a_lift_stroke_raises_the_links_and_keeps_the_rod_load():
     for model, road in (("planar", FLAT), ("spatial", tr.road.iso8608_two_track("A", length=100.0, seed=1))):
         r = tr.simulate(None, road, 2.0, model=model, levelling=control.Levelling(),
                         events=[lift], **RUN)
-        assert r.meta["events"][0]["Lift"]["stroke"] == 0.05 and r.control.pump
+        assert r.meta["events"][0]["Lift"]["stroke"] == 0.05
+        assert set(r.control.pump) == ({"strut"} if model == "planar" else {"left", "right"})
 
 
 def test_levelling_and_events_are_refused_where_they_cannot_act():
@@ -110,3 +117,8 @@ def test_levelling_and_events_are_refused_where_they_cannot_act():
     with pytest.raises(ParameterError, match="stroke"):
         control.Lift(stroke="1 m")
     assert control.Levelling(flow="6 L/min").flow == pytest.approx(1e-4)
+    with pytest.raises(ParameterError, match="rate"):
+        control.Levelling(rate="20 kHz")
+    # a change after the run's end changes nothing: it warns
+    with pytest.warns(tr.PlausibilityWarning, match="after the run's end"):
+        tr.simulate(None, FLAT, 2.0, duration=3.0, fs=200.0, events=[control.FrontLoad(at=10.0)])

@@ -448,7 +448,10 @@ where
             atol: atol.clone(),
             tol_factor: tol_factor.clone(),
             // a piece after the first starts with the step the previous one would have taken,
-            // or the whole piece where that is longer (a short piece in one step)
+            // or with the whole piece where that is longer: the last step of a piece is cut to
+            // its end, so its proposal is short; trying the whole period first took a skyhook
+            // at 200 Hz in 14 454 steps instead of 25 942 (some tries are rejected: a constant
+            // command through the loop rejects 894 steps where one piece rejects 507)
             h0: if p > 0 && !(o.h > 0.0) && stats.h_next > 0.0 { stats.h_next.max(end - t) } else { o.h },
             h_max: resolved_h_max(m, o),
             h_min: 1e-13,

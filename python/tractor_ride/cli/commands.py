@@ -56,6 +56,15 @@ def _control(args):
             raise UsageError(f"--{(given or ['control_on_off'])[0].replace('_', '-')} needs "
                              f"--control LAW")
         return None
+    # the options each law takes; another one given is refused, not ignored
+    takes = {"passive": {"control_command"}, "skyhook": {"control_gain", "control_on_off"},
+             "groundhook": {"control_gain", "control_on_off"},
+             "hybrid": {"control_gain", "control_alpha", "control_on_off"}, "add": set()}[args.control]
+    for opt in ("control_gain", "control_alpha", "control_command", "control_on_off"):
+        value = getattr(args, opt)
+        if (value is not None and value is not False) and opt not in takes:
+            raise UsageError(f"--{opt.replace('_', '-')} does not apply to --control {args.control}"
+                             f" (it takes {', '.join('--' + o.replace('_', '-') for o in sorted(takes)) or 'none of the law options'})")
     gain = _value(args.control_gain) if args.control_gain is not None else 4000.0
     law = {"passive": lambda: control.Passive(_value(args.control_command or "1")),
            "skyhook": lambda: control.Skyhook(gain, on_off=args.control_on_off),

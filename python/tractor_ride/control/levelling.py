@@ -48,8 +48,8 @@ class Levelling:
     relief : float or str
         Relief pressure [Pa] (default 18 MPa).
     rate : float or str
-        Updates per second [Hz] of a run with level control only (default 100; with a
-        controller, the controller's rate).
+        Updates per second [Hz] of a run with level control only, 1 Hz to 10 kHz (default
+        100; with a controller, the controller's rate).
     """
 
     flow: float | str = "1 L/min"
@@ -63,7 +63,9 @@ class Levelling:
         object.__setattr__(self, "dead_band", _finite(self.dead_band, "length", "dead_band", allow_zero=True))
         object.__setattr__(self, "cutoff", _finite(self.cutoff, "frequency", "cutoff"))
         object.__setattr__(self, "relief", _finite(self.relief, "pressure", "relief"))
-        object.__setattr__(self, "rate", _finite(self.rate, "frequency", "rate"))
+        from .loop import _rate
+
+        object.__setattr__(self, "rate", _rate(self.rate))
 
     def core(self) -> dict[str, float]:
         """The circuit for the core [SI]."""

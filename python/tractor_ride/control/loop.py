@@ -20,6 +20,19 @@ from .laws import Law, Passive
 __all__ = ["Valve", "Sensors", "Control", "ControlRecord"]
 
 
+#: The control rates a run takes [Hz]: a controller updates at least once a second and at most
+#: 10 000 times (each update is a restart of the integrator and a record).
+RATE_RANGE = (1.0, 1e4)
+
+
+def _rate(value, name="rate"):
+    r = to_si(value, "frequency", name)
+    if not (RATE_RANGE[0] <= r <= RATE_RANGE[1]):
+        raise ParameterError(f"{name} = {value!r}: allowed {RATE_RANGE[0]:g} Hz to "
+                             f"{RATE_RANGE[1]:g} Hz")
+    return r
+
+
 def _positive(value, dimension, name, allow_zero=False):
     v = to_si(value, dimension, name)
     if not (math.isfinite(v) and (v > 0 or (allow_zero and v == 0))):
@@ -134,8 +147,8 @@ class Control:
     valve5, valve7 : Valve
         The proportional valves (default :class:`Valve`).
     rate : float or str
-        Control updates per second [Hz] (default 500; 200 Hz-1 kHz typical); the commands are
-        held between updates.
+        Control updates per second [Hz], 1 Hz to 10 kHz (default 500; 200 Hz-1 kHz typical);
+        the commands are held between updates.
     sensors : Sensors
         What a built-in law reads (default :class:`Sensors`: 30-Hz low-pass, no delay, no noise).
     initial : float
@@ -159,7 +172,7 @@ class Control:
                 raise ParameterError(f"{name} = {getattr(self, name)!r}: must be a tr.control.Valve")
         if not isinstance(self.sensors, Sensors):
             raise ParameterError(f"sensors = {self.sensors!r}: must be a tr.control.Sensors")
-        object.__setattr__(self, "rate", _positive(self.rate, "frequency", "rate"))
+        object.__setattr__(self, "rate", _rate(self.rate))
         u = to_si(self.initial, "dimensionless", "initial")
         if not 0.0 <= u <= 1.0:
             raise ParameterError(f"initial = {self.initial!r}: allowed [0, 1]")

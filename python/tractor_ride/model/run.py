@@ -250,7 +250,7 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     dur = float(duration) if duration is not None else inputs.duration
     ctl = _check_control(control, sw, initial_state)
     lev = _check_levelling(levelling, sw, initial_state)
-    core = _with_events(built.core, events, sw)
+    core = _with_events(built.core, events, sw, dur)
     y0 = _initial_state(built, initial_state)
     a = _road_arrays(inputs, kind)
     extra = {k: a[k] for k in ("front_right", "rear_right") if k in a}
@@ -320,9 +320,9 @@ def _check_levelling(levelling, sw, initial_state):
     return levelling
 
 
-def _with_events(core, events, sw):
+def _with_events(core, events, sw, duration):
     """The core model with the changes of ``events`` (a tr.control.Lift and a FrontLoad, one
-    of each at most)."""
+    of each at most); a change that starts after the run's ``duration`` [s] warns."""
     if events is None:
         return core
     from ..control import FrontLoad, Lift
@@ -332,7 +332,12 @@ def _with_events(core, events, sw):
     if not all(k in (Lift, FrontLoad) for k in kinds) or len(set(kinds)) < len(kinds):
         raise ModelError(f"events = {events!r}: tr.control.Lift and tr.control.FrontLoad, one of "
                          f"each at most (more are not modelled yet)")
+    from ..plausibility import warn
+
     for e in events:
+        if float(e.at) >= duration:
+            warn(f"{type(e).__name__} at {float(e.at):g} s starts after the run's end "
+                 f"({duration:g} s): it changes nothing", stacklevel=5)
         if isinstance(e, Lift):
             if not sw.get("implement", False):
                 raise ModelError("events: a Lift needs the implement on the hitch (cases III and IV)")
@@ -380,6 +385,8 @@ def _simulate_controlled(core, ctl, lev, a, extra, options, solver, duration, se
 
     def controller(t, signals):
         out = np.asarray(call(t, signals), dtype=float).ravel()
+        if not np.all(np.isfinite(out)):
+            raise ValueError(f"it returned a non-finite command {out.tolist()} at t = {t:.6g} s")
         return out.tolist()
 
     return core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
@@ -417,6 +424,10 @@ def simulate_many(params_list: Sequence, road, speed: float = 2.0, *, case="IV",
     """
     if errors not in ("raise", "return"):
         raise ParameterError(f"errors = {errors!r}: allowed 'raise', 'return'")
+    for key in ("control", "levelling", "events"):
+        if key in switches:
+            raise ModelError(f"{key}: not taken by simulate_many yet (controlled runs go one at a "
+                             f"time through tr.simulate)")
     if isinstance(params_list, (str, bytes, Mapping, Params)) or not isinstance(params_list, Sequence):
         raise ParameterError(f"params_list = {type(params_list).__name__}: expected a sequence of "
                              f"parameter sets (Params or mappings)")
