@@ -195,3 +195,28 @@ def test_a_controller_object_is_reset_and_stepped():
     res = tr.simulate(None, ROAD, 2.0, control=control.Control(c, rate=100.0), **RUN)
     assert c.resets == 1 and c.n == res.control.time.size
     assert res.control.time.size == math.ceil(8.0 * 100.0 - 1e-9)
+
+
+def test_a_controlled_valve_9_takes_the_place_of_the_parameters_one():
+    # reference: runs with the parameters' valve 9 open (5 mm) and closed. A controller holding
+    # the controlled valve 9 (1e-12 to 19.6 mm^2) fully open or shut, valves 5 and 7 of 1000 m^2,
+    # agrees with them as the tolerance shrinks (measured: 6e-8 and 7e-6 at rtol 1e-5, 1e-8
+    # and 2e-8 at 1e-8)
+    v9 = control.Valve(area_min=1e-12, area_max="5 mm")
+    wide = control.Valve(area_min=1e3, area_max=1e3)
+    for rtol, tol in ((1e-5, 1e-4), (1e-8, 1e-6)):
+        solver = tr.SolverOptions(method="dopri5", rtol=rtol)
+        for u9, v9_param in ((1.0, "open"), (0.0, "closed")):
+            ref = tr.simulate(None, ROAD, 2.0, valve9=v9_param, solver=solver, **RUN).comfort()
+            ctl = control.Control(lambda t, s, u9=u9: [1.0, 1.0, u9], valve5=wide, valve7=wide,
+                                  valve9=v9, initial=u9, rate=200.0)
+            res = tr.simulate(None, ROAD, 2.0, solver=solver, control=ctl, **RUN)
+            assert sorted(res.control.commands) == ["valve5", "valve7", "valve9"]
+            assert _rel(res.comfort(), ref) < tol, (rtol, u9)
+    # the built-in laws hold it at the initial command; the spatial model has one per cylinder
+    two = tr.road.iso8608_two_track("D", length=30.0, seed=3)
+    rec = tr.simulate(None, two, 2.0, model="spatial", control=control.Control(
+        control.Skyhook(), valve9=v9, initial=0.5), **RUN).control
+    assert np.all(rec.commands["valve9_left"] == 0.5) and np.all(rec.commands["valve9_right"] == 0.5)
+    with pytest.raises(tr.SolverError, match="valves 5, 7 and 9"):
+        tr.simulate(None, ROAD, 2.0, duration=3.0, control=control.Control(lambda t, s: [0.5, 0.5], valve9=v9))

@@ -91,6 +91,11 @@ pub trait RideModel: Sync {
     /// (`control::laws::orifice_damping`), as the planar strut's (a spatial cylinder's over its
     /// share 1/2), so that the laws' gains mean the same in both assemblies.
     fn circuit_damping(&self, j: usize, a5: f64, a7: f64, v_rel: f64) -> f64;
+    /// The assembly with valve 9 of each circuit j a proportional valve of flow area
+    /// `areas[j]` [m^2] (the planar strut's; 0: closed), in place of the parameters' valve 9.
+    fn with_valve9(self, areas: &[f64]) -> Self
+    where
+        Self: Sized;
     /// The assembly with a levelling pump delivering `flows[j]` [m^3/s] into chamber 1 of each
     /// circuit j (negative: draining).
     fn with_pump(self, flows: &[f64]) -> Self

@@ -531,6 +531,9 @@ pub struct ControlSpec {
     /// (accumulator B - chamber 2, in series with throttle 8); areas of the planar strut. None:
     /// no controlled valves (a run with level control only).
     pub valves: Option<(ProportionalValve, ProportionalValve)>,
+    /// Valve 9 (chamber 1 - chamber 2) as a proportional valve of its own, in place of the
+    /// parameters' valve 9 (needs `valves`); None: the parameters' valve 9.
+    pub valve9: Option<ProportionalValve>,
     /// Valve position (and the command before the first update) at the start [0, 1].
     pub initial: f64,
 }
@@ -553,8 +556,8 @@ pub struct Levelling {
 }
 
 /// What the controller did: per update, its time [s], the commands it issued and the valve
-/// positions at the update, each row `2 n_circuits` values (valve 5, valve 7 of circuit 0, then
-/// circuit 1; empty without valves), update-major.
+/// positions at the update, each row 2 or, with valve 9, 3 values per circuit (valve 5, valve 7
+/// (, valve 9) of circuit 0, then circuit 1; empty without valves), update-major.
 #[derive(Clone, Debug, Default)]
 pub struct ControlLog {
     pub time: Vec<f64>,
@@ -604,12 +607,20 @@ where
         }
     }
     let h = 1.0 / spec.rate;
-    let valves = spec.valves.map(|(a, b)| [a, b]);
-    let nv = if valves.is_some() { 2 * nc } else { 0 };
+    if spec.valve9.is_some() && spec.valves.is_none() {
+        return Err(err("a controlled valve 9 needs the controlled valves 5 and 7".into(), "control"));
+    }
+    // the valves of a circuit, in the order of the commands: 5, 7 (, 9)
+    let valves: Option<Vec<ProportionalValve>> = spec.valves.map(|(a, b)| match spec.valve9 {
+        Some(v9) => vec![a, b, v9],
+        None => vec![a, b],
+    });
+    let per = valves.as_ref().map_or(0, |v| v.len());
+    let nv = per * nc;
     let init = ProportionalValve::clip(spec.initial);
     let mut pos = vec![init; nv];
-    let mut lines: Vec<DeadTime> = match valves {
-        Some(v) => (0..nv).map(|i| DeadTime::new(DeadTime::periods(v[i % 2].dead_time, h), init)).collect(),
+    let mut lines: Vec<DeadTime> = match &valves {
+        Some(v) => (0..nv).map(|i| DeadTime::new(DeadTime::periods(v[i % per].dead_time, h), init)).collect(),
         None => Vec::new(),
     };
     let mut sig = vec![Signals::default(); nc];
@@ -625,7 +636,7 @@ where
         let end = (k + 1) as f64 * h;
         log.time.push(t_k);
         let mut m: Option<M> = None;
-        if let Some(v) = valves {
+        if let Some(v) = &valves {
             model.strut_signals(y, &mut sig);
             for (j, s) in sig.iter_mut().enumerate() {
                 s.a_body = v_prev.as_ref().map_or(0.0, |vp| (s.v_body - vp[j]) / h);
@@ -637,21 +648,22 @@ where
                 log.signals.extend_from_slice(&[s.v_body, s.v_axle, s.v_rel, s.a_body]);
             }
             let mut areas = vec![(0.0, 0.0); nc];
+            let mut areas9 = vec![0.0; nc];
             let dt = end.min(o.duration.max(t_k)) - t_k;
             for i in 0..nv {
                 cmd[i] = ProportionalValve::clip(cmd[i]);
                 log.commands.push(cmd[i]);
                 let c = lines[i].push(cmd[i]);
-                let vi = &v[i % 2];
+                let vi = &v[i % per];
                 let mean = vi.area(vi.mean_position(pos[i], c, dt));
-                if i % 2 == 0 {
-                    areas[i / 2].0 = mean
-                } else {
-                    areas[i / 2].1 = mean
+                match i % per {
+                    0 => areas[i / per].0 = mean,
+                    1 => areas[i / per].1 = mean,
+                    _ => areas9[i / per] = mean,
                 }
                 pos[i] = vi.respond(pos[i], c, h);
             }
-            m = model.with_valves(&areas);
+            m = model.with_valves(&areas).map(|mv| if per == 3 { mv.with_valve9(&areas9) } else { mv });
         }
         if let Some(l) = level {
             model.strut_levels(y, &mut levels);

@@ -259,7 +259,8 @@ fn control_spec(c: &HashMap<String, f64>) -> PyResult<ControlSpec> {
             .map_err(|e| PyValueError::new_err(format!("{v}: {}", e.0)))
     };
     let valves = if c.contains_key("valve5_area_min") { Some((valve("valve5")?, valve("valve7")?)) } else { None };
-    Ok(ControlSpec { rate: get("rate")?, valves, initial: get("initial").unwrap_or(1.0) })
+    let valve9 = if c.contains_key("valve9_area_min") { Some(valve("valve9")?) } else { None };
+    Ok(ControlSpec { rate: get("rate")?, valves, valve9, initial: get("initial").unwrap_or(1.0) })
 }
 
 /// The levelling circuit from the binding's dict (SI): `flow`, `band`, `cutoff`, `relief`.
@@ -301,7 +302,7 @@ fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &M::Road, o:
     let (res, log) = match controller {
         None => {
             let (v5, v7) = spec.valves.unwrap_or((ProportionalValve { area_min: 1.0, area_max: 1.0, bandwidth: 1.0, dead_time: 0.0 }, ProportionalValve { area_min: 1.0, area_max: 1.0, bandwidth: 1.0, dead_time: 0.0 }));
-            let ctl = law_controller(m, law, v5, v7, 1.0 / spec.rate, sensors);
+            let ctl = law_controller(m, law, v5, v7, 1.0 / spec.rate, sensors, spec.initial);
             py.detach(|| run_controlled(m, r, o, spec, level, ctl)).map_err(solve_err)?
         }
         Some(cb) => {
@@ -311,7 +312,8 @@ fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &M::Road, o:
                 let arr = flat.into_pyarray(py).reshape([nc, 4]).map_err(|e| SolveError { message: e.to_string(), time: t, quantity: "control".into() })?;
                 let got = cb.call1(py, (t, arr)).and_then(|v| v.extract::<Vec<f64>>(py)).map_err(|e| SolveError { message: format!("the controller failed: {e}"), time: t, quantity: "control".into() })?;
                 if got.len() != out.len() {
-                    return Err(SolveError { message: format!("the controller returned {} commands, expected {} (valves 5 and 7 of each of the {nc} circuits)", got.len(), out.len()), time: t, quantity: "control".into() });
+                    let valves = if out.len() == 3 * nc { "5, 7 and 9" } else { "5 and 7" };
+                    return Err(SolveError { message: format!("the controller returned {} commands, expected {} (valves {valves} of each of the {nc} circuits)", got.len(), out.len()), time: t, quantity: "control".into() });
                 }
                 out.copy_from_slice(&got);
                 Ok(())
@@ -330,6 +332,11 @@ fn held<'py, M: RideModel>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOptions, 
     let (v5, v7) = spec.valves.ok_or_else(|| PyValueError::new_err("fixed valves need the valves"))?;
     let areas = vec![(v5.area(command), v7.area(command)); m.n_circuits().max(1)];
     let mv = m.with_valves(&areas).ok_or_else(|| PyValueError::new_err("a controlled run needs the front suspension (case IV) with its orifice losses on"))?;
+    // a controlled valve 9 is held at the initial position with the passive law
+    let mv = match spec.valve9 {
+        Some(v9) => mv.with_valve9(&vec![v9.area(spec.initial); areas.len()]),
+        None => mv,
+    };
     let res = py.detach(|| run_from(&mv, r, o, &mv.initial_state())).map_err(solve_err)?;
     result_dict(py, res, effective_h_max(&mv, o))
 }

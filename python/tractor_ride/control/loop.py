@@ -146,6 +146,11 @@ class Control:
         clipped); ``reset()`` is called before the run.
     valve5, valve7 : Valve
         The proportional valves (default :class:`Valve`).
+    valve9 : Valve, optional
+        Valve 9 between the chambers as a proportional valve of its own, in place of the
+        parameters' ``strut.valve9_area`` (its throttle is the valve itself): a controller of
+        one's own then returns three commands per circuit (valves 5, 7, 9); the built-in laws
+        hold it at ``initial``. Default None: the parameters' valve 9.
     rate : float or str
         Control updates per second [Hz], 1 Hz to 10 kHz (default 500; 200 Hz-1 kHz typical);
         the commands are held between updates.
@@ -158,6 +163,7 @@ class Control:
     law: object = field(default_factory=Passive)
     valve5: Valve = field(default_factory=Valve)
     valve7: Valve = field(default_factory=Valve)
+    valve9: Valve | None = None
     rate: float | str = 500.0
     sensors: Sensors = field(default_factory=Sensors)
     initial: float = 1.0
@@ -170,6 +176,8 @@ class Control:
         for name in ("valve5", "valve7"):
             if not isinstance(getattr(self, name), Valve):
                 raise ParameterError(f"{name} = {getattr(self, name)!r}: must be a tr.control.Valve")
+        if self.valve9 is not None and not isinstance(self.valve9, Valve):
+            raise ParameterError(f"valve9 = {self.valve9!r}: must be a tr.control.Valve or None")
         if not isinstance(self.sensors, Sensors):
             raise ParameterError(f"sensors = {self.sensors!r}: must be a tr.control.Sensors")
         object.__setattr__(self, "rate", _rate(self.rate))
@@ -186,7 +194,7 @@ class Control:
     def core_spec(self) -> dict[str, float]:
         """The valves and the loop for the core [SI]."""
         out = {"rate": float(self.rate), "initial": float(self.initial)}
-        for name in ("valve5", "valve7"):
+        for name in ("valve5", "valve7") + (("valve9",) if self.valve9 is not None else ()):
             v = getattr(self, name)
             out.update({f"{name}_area_min": v.area_min, f"{name}_area_max": v.area_max,
                         f"{name}_bandwidth": v.bandwidth, f"{name}_dead_time": v.dead_time})
@@ -200,6 +208,7 @@ class Control:
         gains = law.gains() if isinstance(law, Law) else {}
         return {"law": name, "gains": gains, "rate": self.rate, "initial": self.initial,
                 "valve5": vars(self.valve5).copy(), "valve7": vars(self.valve7).copy(),
+                **({"valve9": vars(self.valve9).copy()} if self.valve9 is not None else {}),
                 "sensors": {**vars(self.sensors),
                             "cutoff": float("inf") if self.sensors.cutoff is None else self.sensors.cutoff}}
 
@@ -213,8 +222,8 @@ class ControlRecord:
     time : numpy.ndarray
         Update times [s].
     commands, positions : dict of str to numpy.ndarray
-        Per valve (``"valve5"``, ``"valve7"``; on the spatial model ``"valve5_left"``,
-        ``"valve7_left"``, ``"valve5_right"``, ``"valve7_right"``): the command issued and the
+        Per valve (``"valve5"``, ``"valve7"`` and with a controlled valve 9 ``"valve9"``; on the
+        spatial model with the suffix ``"_left"`` or ``"_right"``): the command issued and the
         valve's position at each update [0, 1].
     signals : dict of str to numpy.ndarray
         The signals the controller got (``v_body``, ``v_axle``, ``v_rel`` [m/s], ``a_body``
@@ -240,10 +249,11 @@ class ControlRecord:
         sides = [""] if n_circuits == 1 else ["_left", "_right"]
         commands, positions, signals, pump, level = {}, {}, {}, {}, {}
         if np.asarray(raw["control_commands"]).size:
-            cmd = np.asarray(raw["control_commands"]).reshape(n, 2 * n_circuits)
-            pos = np.asarray(raw["control_positions"]).reshape(n, 2 * n_circuits)
+            per = np.asarray(raw["control_commands"]).size // (n * n_circuits)
+            cmd = np.asarray(raw["control_commands"]).reshape(n, per * n_circuits)
+            pos = np.asarray(raw["control_positions"]).reshape(n, per * n_circuits)
             sig = np.asarray(raw["control_signals"]).reshape(n, n_circuits, 4)
-            names = [f"valve{v}{s}" for s in sides for v in (5, 7)]
+            names = [f"valve{v}{s}" for s in sides for v in (5, 7, 9)[:per]]
             commands = {k: cmd[:, i] for i, k in enumerate(names)}
             positions = {k: pos[:, i] for i, k in enumerate(names)}
             signals = {f"{k}{s}": sig[:, j, i] for j, s in enumerate(sides)

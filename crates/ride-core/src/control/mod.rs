@@ -34,14 +34,18 @@ pub struct SensorSpec {
 /// damping demand between what the valves can give at the sensed extension rate (c_min with
 /// both valves open, c_max with both at their smallest area; [`RideModel::circuit_damping`])
 /// and the one command for valves 5 and 7 that gives it ([`command_for_damping`]);
-/// [`Law::Passive`] holds its command.
-pub fn law_controller<'a, M: RideModel>(model: &'a M, law: Law, valve5: ProportionalValve, valve7: ProportionalValve, period: f64, sensors: SensorSpec) -> impl FnMut(f64, &[Signals], &mut [f64]) -> Result<(), SolveError> + 'a {
+/// [`Law::Passive`] holds its command. With a controlled valve 9 (three commands per circuit)
+/// the laws hold valve 9 at `hold9`.
+pub fn law_controller<'a, M: RideModel>(model: &'a M, law: Law, valve5: ProportionalValve, valve7: ProportionalValve, period: f64, sensors: SensorSpec, hold9: f64) -> impl FnMut(f64, &[Signals], &mut [f64]) -> Result<(), SolveError> + 'a {
     let nc = model.n_circuits();
     let mut chans: Vec<Sensor> = (0..4 * nc).map(|_| Sensor::new(sensors.cutoff, period, sensors.delay)).collect();
     let mut update = 0usize;
     move |t, sig, out| {
+        let per = if nc > 0 { out.len() / nc } else { 0 };
         if let Law::Passive { command } = law {
-            out.iter_mut().for_each(|c| *c = command);
+            for (i, c) in out.iter_mut().enumerate() {
+                *c = if i % per.max(1) == 2 { hold9 } else { command };
+            }
             return Ok(());
         }
         for (j, s) in sig.iter().enumerate().take(nc) {
@@ -59,8 +63,11 @@ pub fn law_controller<'a, M: RideModel>(model: &'a M, law: Law, valve5: Proporti
             if !u.is_finite() {
                 return Err(SolveError { message: format!("the law gave a command {u} for circuit {j}"), time: t, quantity: "control".into() });
             }
-            out[2 * j] = u;
-            out[2 * j + 1] = u;
+            out[per * j] = u;
+            out[per * j + 1] = u;
+            if per == 3 {
+                out[per * j + 2] = hold9;
+            }
         }
         update += 1;
         Ok(())

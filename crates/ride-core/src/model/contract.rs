@@ -9,7 +9,7 @@ use super::outputs::{lean_suffices, needs_implement, CHANNELS};
 use super::{effective_regime, Model, ModelError, NSW, NY, STATE_NAMES, Y_C1, Y_C2, Y_VA, Y_VB, Y_Z};
 use crate::assembly::RideModel;
 use crate::control::laws::{orifice_damping, Signals};
-use crate::elements::strut::StrutParams;
+use crate::elements::strut::{valve9_orifice, StrutParams};
 use crate::road::RoadInput;
 
 impl RideModel for Model {
@@ -143,5 +143,12 @@ impl RideModel for Model {
             let p = &self.cfg.strut;
             *o = (s, crate::elements::strut::gas_pressure(p.p_a0, p.v_a0, p.n, y[Y_VA]));
         }
+    }
+    fn with_valve9(mut self, areas: &[f64]) -> Model {
+        if let Some(a) = areas.first() {
+            let f = self.cfg.fluid;
+            (self.cfg.strut.r_9, self.cfg.strut.qt_9) = valve9_orifice(*a, f.rho, f.cd, f.nu, f.re_t, 1.0);
+        }
+        self
     }
 }

@@ -9,7 +9,7 @@ use super::outputs::CHANNELS;
 use super::{effective_regime, ModelError, SpatialModel, NSW, NY, STATE_NAMES, Y_C1, Y_C2, Y_VA, Y_VB, Y_Z};
 use crate::assembly::RideModel;
 use crate::control::laws::{orifice_damping, Signals};
-use crate::elements::strut::StrutParams;
+use crate::elements::strut::{valve9_orifice, StrutParams};
 use crate::road::WheelTracks;
 
 impl RideModel for SpatialModel {
@@ -146,5 +146,12 @@ impl RideModel for SpatialModel {
             let s = super::placement::cylinder_travel(&k.cyl_top[j], &k.cyl_bot[j], &d.cyl_top[j], &d.cyl_bot[j]).0;
             *o = (s, crate::elements::strut::gas_pressure(p.p_a0, p.v_a0, p.n, y[Y_VA[j]]));
         }
+    }
+    fn with_valve9(mut self, areas: &[f64]) -> SpatialModel {
+        let f = self.cfg.c.fluid;
+        for (j, a) in areas.iter().enumerate().take(2) {
+            (self.cfg.circuit[j].r_9, self.cfg.circuit[j].qt_9) = valve9_orifice(*a, f.rho, f.cd, f.nu, f.re_t, 0.5);
+        }
+        self
     }
 }

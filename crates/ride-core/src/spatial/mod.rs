@@ -176,14 +176,15 @@ impl SpatialModel {
         live
     }
 
-    /// Rate [1/s] of the oil transfer through valve 9 of a circuit at rest (the same for both,
-    /// and for the planar strut: the cylinder is the planar strut at half scale).
+    /// Rate [1/s] of the oil transfer through valve 9 of a circuit at rest, the faster of the
+    /// two circuits' (the same for both, and for the planar strut, unless a controlled run set
+    /// their valves apart: the cylinder is the planar strut at half scale).
     pub fn transfer_rate(&self) -> f64 {
         if !self.cfg.c.sw.front_suspension {
             return 0.0;
         }
         let st = &self.strut_static;
-        crate::elements::strut::transfer_rate(&self.cfg.strut, st.pressure, st.v_a, st.v_b)
+        self.cfg.circuit.iter().map(|p| crate::elements::strut::transfer_rate(p, st.pressure, st.v_a, st.v_b)).fold(0.0, f64::max)
     }
 
     /// Largest step [s] that keeps the explicit method stable on the valve-9 transfer.

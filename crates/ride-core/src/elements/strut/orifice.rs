@@ -32,6 +32,17 @@ pub fn series(r1: f64, qt1: f64, r2: f64, qt2: f64) -> (f64, f64) {
     }
 }
 
+/// The resistance and transition flow of valve 9 at flow area `area` [m^2] of the planar strut
+/// for a strut that is its share `k` ([`super::StrutParams::scaled`]): R / k^2 and k q_t of the
+/// orifice (eq. 4); closed (infinite resistance, no transition flow) at area 0.
+pub fn valve9_orifice(area: f64, rho: f64, cd: f64, nu: f64, re_t: f64, k: f64) -> (f64, f64) {
+    if area > 0.0 {
+        (orifice_resistance(rho, cd, area) / (k * k), k * transition_flow(re_t, nu, area))
+    } else {
+        (f64::INFINITY, 0.0)
+    }
+}
+
 /// Pressure drop dp = R q (|q| + q_t) [Pa] for flow q [m^3/s].
 #[inline]
 pub fn orifice_dp(r: f64, qt: f64, q: f64) -> f64 {
