@@ -93,12 +93,19 @@ class CoreModel:
                             channels: Sequence[int] | None = None, states: bool = True,
                             front_right: npt.NDArray[np.float64] | None = None,
                             rear_right: npt.NDArray[np.float64] | None = None) -> dict:
-        """A controlled run (docs/model.md section 16): control = rate, valve5_/valve7_
-        area_min, area_max, bandwidth, dead_time, initial [SI]; law "passive", "skyhook",
+        """A controlled run (docs/model.md section 16): control = rate, initial and the
+        valve5_/valve7_ (and valve9_) area_min, area_max, bandwidth, dead_time [SI] (no valve
+        keys: level control only); levelling = flow, band, cutoff, relief; law "passive", "skyhook",
         "groundhook", "hybrid" or "add" with its gains, or controller(t, signals) -> commands
         (signals (n_circuits, 4): v_body, v_axle, v_rel, a_body); fixed: the passive command's
         valves held in one piece. The result dict of simulate plus control_time,
-        control_commands, control_positions, control_signals (update-major)."""
+        control_commands, control_positions, control_signals, control_pump, control_level
+        (update-major)."""
+
+    def with_event(self, kind: str, start: float, duration: float, size: float) -> CoreModel:
+        """This model with a change during its runs: kind "lift" (the lift rod shortened by
+        size [m]) or "front_load" (size [N] down at the front axle), from start [s] over
+        duration [s]."""
 
 def simulate_many(models: Sequence[CoreModel], dt: float, front: npt.NDArray[np.float64],
                   rear: npt.NDArray[np.float64], options: Mapping[str, float],
