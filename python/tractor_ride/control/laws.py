@@ -13,16 +13,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..errors import ParameterError
+from ..limits import quantity
 from ..units import to_si
 
 __all__ = ["Law", "Passive", "Skyhook", "Groundhook", "Hybrid", "ADD"]
-
-
-def _gain(value, name):
-    g = to_si(value, "damping", name)
-    if not (g >= 0 and g < float("inf")):
-        raise ParameterError(f"{name} = {value!r}: must be a finite damping >= 0 N s/m")
-    return g
 
 
 def _flag(value, name):
@@ -73,7 +67,7 @@ class _GainLaw(Law):
     on_off: bool = False
 
     def __post_init__(self):
-        object.__setattr__(self, "gain", _gain(self.gain, "gain"))
+        object.__setattr__(self, "gain", quantity(self.gain, "damping", "gain", low_open=False))
         _flag(self.on_off, "on_off")
 
     def gains(self):
@@ -134,7 +128,7 @@ class Hybrid(Law):
     name = "hybrid"
 
     def __post_init__(self):
-        object.__setattr__(self, "gain", _gain(self.gain, "gain"))
+        object.__setattr__(self, "gain", quantity(self.gain, "damping", "gain", low_open=False))
         a = to_si(self.alpha, "dimensionless", "alpha")
         if not 0.0 <= a <= 1.0:
             raise ParameterError(f"alpha = {self.alpha!r}: allowed [0, 1]")

@@ -14,18 +14,14 @@ import math
 from dataclasses import dataclass
 
 from ..errors import ParameterError
-from ..units import to_si
+from ..limits import quantity
 
 __all__ = ["Levelling", "Lift", "FrontLoad"]
 
 
-def _finite(value, dimension, name, positive=True, allow_zero=False):
-    v = to_si(value, dimension, name)
-    ok = math.isfinite(v) and (not positive or v > 0 or (allow_zero and v == 0))
-    if not ok:
-        raise ParameterError(f"{name} = {value!r}: must be finite"
-                             + (" and >= 0" if allow_zero else " and > 0" if positive else ""))
-    return v
+def _any(value, dimension, name):
+    """A finite value of either sign (a stroke, a load)."""
+    return quantity(value, dimension, name, -math.inf, math.inf, low_open=False)
 
 
 @dataclass(frozen=True)
@@ -59,10 +55,10 @@ class Levelling:
     rate: float | str = 100.0
 
     def __post_init__(self):
-        object.__setattr__(self, "flow", _finite(self.flow, "flow", "flow"))
-        object.__setattr__(self, "dead_band", _finite(self.dead_band, "length", "dead_band", allow_zero=True))
-        object.__setattr__(self, "cutoff", _finite(self.cutoff, "frequency", "cutoff"))
-        object.__setattr__(self, "relief", _finite(self.relief, "pressure", "relief"))
+        object.__setattr__(self, "flow", quantity(self.flow, "flow", "flow"))
+        object.__setattr__(self, "dead_band", quantity(self.dead_band, "length", "dead_band", low_open=False))
+        object.__setattr__(self, "cutoff", quantity(self.cutoff, "frequency", "cutoff"))
+        object.__setattr__(self, "relief", quantity(self.relief, "pressure", "relief"))
         from .loop import _rate
 
         object.__setattr__(self, "rate", _rate(self.rate))
@@ -93,9 +89,9 @@ class Lift:
     duration: float | str = 2.0
 
     def __post_init__(self):
-        object.__setattr__(self, "at", _finite(self.at, "time", "at", allow_zero=True))
-        object.__setattr__(self, "stroke", _finite(self.stroke, "length", "stroke", positive=False))
-        object.__setattr__(self, "duration", _finite(self.duration, "time", "duration", allow_zero=True))
+        object.__setattr__(self, "at", quantity(self.at, "time", "at", low_open=False))
+        object.__setattr__(self, "stroke", _any(self.stroke, "length", "stroke"))
+        object.__setattr__(self, "duration", quantity(self.duration, "time", "duration", low_open=False))
         if abs(self.stroke) > 0.5:
             raise ParameterError(f"stroke = {self.stroke!r} m: a lift rod's stroke is at most 0.5 m")
 
@@ -122,6 +118,6 @@ class FrontLoad:
     duration: float | str = 1.0
 
     def __post_init__(self):
-        object.__setattr__(self, "at", _finite(self.at, "time", "at", allow_zero=True))
-        object.__setattr__(self, "force", _finite(self.force, "force", "force", positive=False))
-        object.__setattr__(self, "duration", _finite(self.duration, "time", "duration", allow_zero=True))
+        object.__setattr__(self, "at", quantity(self.at, "time", "at", low_open=False))
+        object.__setattr__(self, "force", _any(self.force, "force", "force"))
+        object.__setattr__(self, "duration", quantity(self.duration, "time", "duration", low_open=False))

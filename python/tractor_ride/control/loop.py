@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ParameterError
+from ..limits import quantity
 from ..units import to_si
 from .laws import Law, Passive
 
@@ -31,13 +32,6 @@ def _rate(value, name="rate"):
         raise ParameterError(f"{name} = {value!r}: allowed {RATE_RANGE[0]:g} Hz to "
                              f"{RATE_RANGE[1]:g} Hz")
     return r
-
-
-def _positive(value, dimension, name, allow_zero=False):
-    v = to_si(value, dimension, name)
-    if not (math.isfinite(v) and (v > 0 or (allow_zero and v == 0))):
-        raise ParameterError(f"{name} = {value!r}: must be finite and {'>= 0' if allow_zero else '> 0'}")
-    return v
 
 
 @dataclass(frozen=True)
@@ -67,14 +61,14 @@ class Valve:
     dead_time: float | str = 0.0
 
     def __post_init__(self):
-        lo = _positive(self.area_min, "area", "area_min")
-        hi = _positive(self.area_max, "area", "area_max")
+        lo = quantity(self.area_min, "area", "area_min")
+        hi = quantity(self.area_max, "area", "area_max")
         if hi < lo:
             raise ParameterError(f"area_max = {self.area_max!r} is below area_min = {self.area_min!r}")
         object.__setattr__(self, "area_min", lo)
         object.__setattr__(self, "area_max", hi)
-        object.__setattr__(self, "bandwidth", _positive(self.bandwidth, "frequency", "bandwidth"))
-        object.__setattr__(self, "dead_time", _positive(self.dead_time, "time", "dead_time", True))
+        object.__setattr__(self, "bandwidth", quantity(self.bandwidth, "frequency", "bandwidth"))
+        object.__setattr__(self, "dead_time", quantity(self.dead_time, "time", "dead_time", low_open=False))
 
     def area(self, command):
         """Flow area [m^2] at the command or position ``command`` (clipped to [0, 1])."""
@@ -113,10 +107,10 @@ class Sensors:
 
     def __post_init__(self):
         if self.cutoff is not None:
-            object.__setattr__(self, "cutoff", _positive(self.cutoff, "frequency", "cutoff"))
+            object.__setattr__(self, "cutoff", quantity(self.cutoff, "frequency", "cutoff"))
         if not (isinstance(self.delay, (int, np.integer)) and not isinstance(self.delay, bool) and self.delay >= 0):
             raise ParameterError(f"delay = {self.delay!r}: a whole number of control periods >= 0")
-        object.__setattr__(self, "noise", _positive(self.noise, "velocity", "noise", True))
+        object.__setattr__(self, "noise", quantity(self.noise, "velocity", "noise", low_open=False))
         if not isinstance(self.seed, (int, np.integer)) or isinstance(self.seed, bool):
             raise ParameterError(f"seed = {self.seed!r}: must be an integer")
 
