@@ -7,8 +7,9 @@
 //!   (`elements/tyre.rs`), the linear spring-damper of the silent blocks and the seat
 //!   (`spring.rs`), the lift rod (`lift.rs`), the hydropneumatic strut (`elements/strut/`:
 //!   orifices, gas, seal friction, stops, implicit stages); they know nothing of any assembly;
-//! - [`control`]: the laws of a semi-active damper (skyhook, groundhook, hybrid, ADD) and the
-//!   sensors a controller reads;
+//! - [`control`]: the laws of a semi-active damper (skyhook, groundhook, hybrid, ADD), the
+//!   sensors a controller reads and the control loop of a run (`control/run.rs`: the valves and
+//!   the levelling pump set at a fixed rate, on the run in pieces of [`simulate`]);
 //! - [`fourbar`]: the exact kinematics of the three-point hitch;
 //! - [`config`]: parameters by name in SI units, the case switches;
 //! - [`model`]: the planar assembly of the bodies and the elements: `model/kinematics.rs`

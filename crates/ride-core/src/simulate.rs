@@ -11,9 +11,6 @@ use std::cell::Cell;
 use rayon::prelude::*;
 
 pub use crate::assembly::{ModelError, RideModel};
-use crate::control::laws::Signals;
-use crate::control::sensor::Sensor;
-use crate::elements::valve::{DeadTime, ProportionalValve};
 use crate::solver::{integrate, Method, OdeSystem, Options, SolveError, Stats};
 
 /// An assembly driven by a road, as an ODE system. It logs the regime of the non-smooth
@@ -330,11 +327,7 @@ pub fn tol_factors<M: RideModel>(model: &M, axle: f64) -> Vec<f64> {
 /// model's stability limit on the valve-9 transfer ([`RideModel::stable_step`]); the IMEX method
 /// treats that transfer implicitly and needs no cap.
 pub fn effective_h_max<M: RideModel>(model: &M, o: &RunOptions) -> f64 {
-    let h = if o.h_max > 0.0 { o.h_max } else { f64::INFINITY };
-    match resolve(model, o).method {
-        Method::Dopri5 | Method::Auto => h.min(model.stable_step()),
-        Method::Rk4 | Method::Ark4 => h,
-    }
+    resolved_h_max(model, &resolve(model, o))
 }
 
 /// [`effective_h_max`] with the options `o` already resolved.
@@ -359,14 +352,14 @@ pub fn run_from<M: RideModel>(model: &M, road: &M::Road, o: &RunOptions, y0: &[f
 
 /// The assembly a piece of a run integrates: the run's own or one made for the piece (a
 /// controlled run's valves).
-type Piece<M> = Option<(Option<M>, f64)>;
+pub(crate) type Piece<M> = Option<(Option<M>, f64)>;
 
 /// A run in pieces: `piece(k, t_k, y_k)` gives, at the start t_k of piece k with the state y_k,
 /// the assembly for it (None: `model`) and its end (clipped to the run's; infinity: the run's),
 /// or None when the run is done. Every piece is integrated from its start with a fresh
 /// integrator; the outputs are the samples of the run's time base within each piece (the last
 /// piece's end included). `o` is resolved.
-fn run_pieces<M: RideModel, P>(model: &M, road: &M::Road, o: &RunOptions, y0: &[f64], mut piece: P) -> Result<RunResult, SolveError>
+pub(crate) fn run_pieces<M: RideModel, P>(model: &M, road: &M::Road, o: &RunOptions, y0: &[f64], mut piece: P) -> Result<RunResult, SolveError>
 where
     P: FnMut(usize, f64, &[f64]) -> Result<Piece<M>, SolveError>,
 {
@@ -425,7 +418,6 @@ where
     let mut stats = Stats { h_smallest: f64::INFINITY, ..Stats::default() };
     let (mut t, mut y) = (0.0, y0.to_vec());
     let mut next = 0usize; // the first sample not yet recorded
-    let mut times: Vec<f64> = Vec::new();
     for p in 0.. {
         let Some((own, end)) = piece(p, t, &y)? else { break };
         let m: &M = own.as_ref().unwrap_or(model);
@@ -434,12 +426,14 @@ where
         // the samples of this piece: [t, end), the run's end with the last piece; then the
         // piece's end itself, for the state the next piece starts from
         let hi = if last { n } else { next + t_out[next..].partition_point(|s| *s < end) };
-        times.clear();
-        times.extend_from_slice(&t_out[next..hi]);
-        let end_is_sample = times.last() == Some(&end);
-        if !end_is_sample {
-            times.push(end);
-        }
+        let samples = &t_out[next..hi];
+        let with_end: Vec<f64>;
+        let times: &[f64] = if samples.last() == Some(&end) {
+            samples // (a run in one piece: its whole time base, not a copy)
+        } else {
+            with_end = [samples, &[end]].concat();
+            &with_end
+        };
         let n_rec = hi - next;
         let sys = Driven::new(m, road);
         let opts = Options {
@@ -464,7 +458,7 @@ where
         let (mut seen, mut switched) = (u64::MAX, true);
         let mut i = 0usize;
         let mut y_end = Vec::new();
-        let st = integrate(&sys, t, &y, end, &times, &opts, |ts, ys, yp| {
+        let st = integrate(&sys, t, &y, end, times, &opts, |ts, ys, yp| {
             if i == times.len() - 1 {
                 y_end = ys.to_vec();
             }
@@ -519,179 +513,6 @@ where
     }
     flush(&block, in_block, k, &mut channels, &mut states);
     Ok(RunResult { time: t_out, channels, channel_index: sel, names, lean_outputs: lean, states, stats, options: o.clone() })
-}
-
-/// The valves and the loop of a controlled run (docs/model.md section 16): proportional valves
-/// 5 and 7 in every circuit ([`RideModel::n_circuits`]), updated `rate` times a second.
-#[derive(Clone, Copy, Debug)]
-pub struct ControlSpec {
-    /// Control updates per second [Hz]; the command is held between updates.
-    pub rate: f64,
-    /// Valve 5 (chamber 1 - accumulator A, in series with throttle 6) and valve 7
-    /// (accumulator B - chamber 2, in series with throttle 8); areas of the planar strut. None:
-    /// no controlled valves (a run with level control only).
-    pub valves: Option<(ProportionalValve, ProportionalValve)>,
-    /// Valve 9 (chamber 1 - chamber 2) as a proportional valve of its own, in place of the
-    /// parameters' valve 9 (needs `valves`); None: the parameters' valve 9.
-    pub valve9: Option<ProportionalValve>,
-    /// Valve position (and the command before the first update) at the start [0, 1].
-    pub initial: f64,
-}
-
-/// A levelling circuit (docs/model.md section 16): a pump that delivers oil into chamber 1 of
-/// every circuit, or drains it to the tank, to bring the strut back to its level (its
-/// compression at the design pose, 0) after a load change.
-#[derive(Clone, Copy, Debug)]
-pub struct Levelling {
-    /// Pump flow [m^3/s] of the axle, shared by its circuits (a spatial cylinder's circuit
-    /// gets half).
-    pub flow: f64,
-    /// Dead band [m]: the pump starts when the sensed compression leaves +-band, and stops when
-    /// it crosses the level.
-    pub band: f64,
-    /// Cut-off [Hz] of the first-order low-pass on the strut's compression (infinity: none).
-    pub cutoff: f64,
-    /// Relief pressure [Pa]: no oil is pumped in while accumulator A is at or above it.
-    pub relief: f64,
-}
-
-/// What the controller did: per update, its time [s], the commands it issued and the valve
-/// positions at the update, each row 2 or, with valve 9, 3 values per circuit (valve 5, valve 7
-/// (, valve 9) of circuit 0, then circuit 1; empty without valves), update-major.
-#[derive(Clone, Debug, Default)]
-pub struct ControlLog {
-    pub time: Vec<f64>,
-    pub commands: Vec<f64>,
-    pub positions: Vec<f64>,
-    /// The sensor signals the controller got, per update and circuit: v_body, v_axle, v_rel,
-    /// a_body.
-    pub signals: Vec<f64>,
-    /// The levelling pump's flow [m^3/s] and the sensed compression [m] per update and circuit
-    /// (empty without level control).
-    pub pump: Vec<f64>,
-    pub level: Vec<f64>,
-}
-
-/// A run whose valves 5 and 7 a controller sets and whose level a levelling circuit keeps, or
-/// either: at every update t_k = k / rate the assembly's strut signals at the state
-/// ([`RideModel::strut_signals`]; the body acceleration the backward difference of the body
-/// velocity over the period, 0 at the first update) go to `controller`, which writes one command
-/// per valve (clipped to [0, 1]); each command reaches its valve after the valve's dead time
-/// (whole periods, [`DeadTime`]) and the valve follows it through its lag
-/// ([`ProportionalValve::respond`]). The levelling pump's flow for the period follows from the
-/// sensed compression ([`Levelling`]). Over each period the run integrates the assembly with
-/// each valve's area at its mean position over the period
-/// ([`ProportionalValve::mean_position`]) and the pump's flow.
-pub fn run_controlled<M, C>(model: &M, road: &M::Road, o: &RunOptions, spec: &ControlSpec, level: Option<&Levelling>, mut controller: C) -> Result<(RunResult, ControlLog), SolveError>
-where
-    M: RideModel + Clone,
-    C: FnMut(f64, &[Signals], &mut [f64]) -> Result<(), SolveError>,
-{
-    let o = &resolve(model, o);
-    let nc = model.n_circuits();
-    let err = |message: String, quantity: &str| SolveError { message, time: 0.0, quantity: quantity.into() };
-    if nc == 0 {
-        return Err(err("a controlled run needs the front suspension (case IV or front_suspension on): there is no valve to control and no strut to level".into(), "control"));
-    }
-    if let Some((v5, v7)) = spec.valves {
-        if model.with_valves(&vec![(v5.area_max, v7.area_max); nc]).is_none() {
-            return Err(err("a controlled run needs the orifice losses on (the valves are orifices)".into(), "control"));
-        }
-    }
-    if !(spec.rate.is_finite() && spec.rate > 0.0) {
-        return Err(err(format!("control rate {} Hz must be finite and > 0", spec.rate), "control.rate"));
-    }
-    if let Some(l) = level {
-        if !(l.flow.is_finite() && l.flow > 0.0 && l.band.is_finite() && l.band >= 0.0 && l.relief > 0.0 && l.cutoff > 0.0) {
-            return Err(err(format!("levelling: flow {} m^3/s must be > 0, band {} m >= 0, relief {} Pa and cut-off {} Hz > 0", l.flow, l.band, l.relief, l.cutoff), "levelling"));
-        }
-    }
-    let h = 1.0 / spec.rate;
-    if spec.valve9.is_some() && spec.valves.is_none() {
-        return Err(err("a controlled valve 9 needs the controlled valves 5 and 7".into(), "control"));
-    }
-    // the valves of a circuit, in the order of the commands: 5, 7 (, 9)
-    let valves: Option<Vec<ProportionalValve>> = spec.valves.map(|(a, b)| match spec.valve9 {
-        Some(v9) => vec![a, b, v9],
-        None => vec![a, b],
-    });
-    let per = valves.as_ref().map_or(0, |v| v.len());
-    let nv = per * nc;
-    let init = ProportionalValve::clip(spec.initial);
-    let mut pos = vec![init; nv];
-    let mut lines: Vec<DeadTime> = match &valves {
-        Some(v) => (0..nv).map(|i| DeadTime::new(DeadTime::periods(v[i % per].dead_time, h), init)).collect(),
-        None => Vec::new(),
-    };
-    let mut sig = vec![Signals::default(); nc];
-    let mut levels = vec![(0.0, 0.0); nc];
-    let mut level_sensors: Vec<Sensor> = (0..nc).map(|_| Sensor::new(level.map_or(f64::INFINITY, |l| l.cutoff), h, 0)).collect();
-    let mut pumping = vec![0i8; nc];
-    let mut flows = vec![0.0; nc];
-    let mut v_prev: Option<Vec<f64>> = None;
-    let mut cmd = vec![init; nv];
-    let mut log = ControlLog::default();
-    let res = run_pieces(model, road, o, &model.initial_state(), |k, t, y| {
-        let t_k = k as f64 * h;
-        let end = (k + 1) as f64 * h;
-        log.time.push(t_k);
-        let mut m: Option<M> = None;
-        if let Some(v) = &valves {
-            model.strut_signals(y, &mut sig);
-            for (j, s) in sig.iter_mut().enumerate() {
-                s.a_body = v_prev.as_ref().map_or(0.0, |vp| (s.v_body - vp[j]) / h);
-            }
-            v_prev = Some(sig.iter().map(|s| s.v_body).collect());
-            controller(t, &sig, &mut cmd)?;
-            log.positions.extend_from_slice(&pos);
-            for s in &sig {
-                log.signals.extend_from_slice(&[s.v_body, s.v_axle, s.v_rel, s.a_body]);
-            }
-            let mut areas = vec![(0.0, 0.0); nc];
-            let mut areas9 = vec![0.0; nc];
-            let dt = end.min(o.duration.max(t_k)) - t_k;
-            for i in 0..nv {
-                cmd[i] = ProportionalValve::clip(cmd[i]);
-                log.commands.push(cmd[i]);
-                let c = lines[i].push(cmd[i]);
-                let vi = &v[i % per];
-                let mean = vi.area(vi.mean_position(pos[i], c, dt));
-                match i % per {
-                    0 => areas[i / per].0 = mean,
-                    1 => areas[i / per].1 = mean,
-                    _ => areas9[i / per] = mean,
-                }
-                pos[i] = vi.respond(pos[i], c, h);
-            }
-            m = model.with_valves(&areas).map(|mv| if per == 3 { mv.with_valve9(&areas9) } else { mv });
-        }
-        if let Some(l) = level {
-            model.strut_levels(y, &mut levels);
-            for j in 0..nc {
-                let (s, p_a) = levels[j];
-                let sensed = level_sensors[j].read(s, 0.0);
-                pumping[j] = match pumping[j] {
-                    0 if sensed > l.band => 1,
-                    0 if sensed < -l.band => -1,
-                    1 if sensed <= 0.0 => 0,
-                    -1 if sensed >= 0.0 => 0,
-                    d => d,
-                };
-                // one pump for the axle: each of the circuits gets its share
-                let q = l.flow / nc as f64;
-                flows[j] = match pumping[j] {
-                    1 if p_a < l.relief => q,
-                    -1 => -q,
-                    _ => 0.0,
-                };
-                log.pump.push(flows[j]);
-                log.level.push(sensed);
-            }
-            m = Some(m.unwrap_or_else(|| model.clone()).with_pump(&flows));
-        }
-        Ok(Some((m, end)))
-    })?;
-    Ok((res, log))
 }
 
 /// Run many models over one road in parallel (rayon); each result independently.

@@ -7,6 +7,9 @@
 //! tracks as `front_right`, `rear_right` beside the left ones (`front`, `rear`).
 //! Errors: configuration and equilibrium problems raise `ValueError(message)`; solver failures
 //! raise `RuntimeError(message, time, quantity)`; the Python layer maps both to typed errors.
+//!
+//! Files: the classes and functions Python sees here; the conversions in `convert.rs`; the
+//! controlled runs (`CoreModel.simulate_controlled`) in `control.rs`.
 
 use std::collections::HashMap;
 
@@ -15,175 +18,19 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use ride_core::config::{Config, Readings, Switches};
+use ride_core::config::{Config, Readings};
 use ride_core::model::{Model, ModelError, CHANNELS, NY, STATE_NAMES};
-use ride_core::road::{RoadInput, Track, WheelTracks};
 use ride_core::outputs::LEAN_CHANNELS;
-use ride_core::control::{law_controller, laws::Law, laws::Signals, SensorSpec};
-use ride_core::elements::valve::ProportionalValve;
-use ride_core::simulate::{effective_h_max, run_controlled, run_from, run_many, Accuracy, ControlLog, ControlSpec, Levelling, RideModel, RunOptions, RunResult};
-use ride_core::spatial::{self, SpatialModel, SpatialSwitches};
+use ride_core::simulate::{effective_h_max, run_from, run_many, RideModel, RunOptions};
+use ride_core::spatial::{self, SpatialModel};
 use ride_core::simulate::{AXLE_TOL_ARK4, AXLE_TOL_ARK4_METRICS, AXLE_TOL_DOPRI5, AXLE_TOL_DOPRI5_METRICS, RTOL_ARK4, RTOL_ARK4_METRICS, RTOL_DOPRI5, RTOL_DOPRI5_METRICS};
-use ride_core::solver::{Method, SolveError};
 use ride_core::strut;
 
-fn solve_err(e: SolveError) -> PyErr {
-    PyRuntimeError::new_err((e.message, e.time, e.quantity))
-}
-
-fn switches(d: &HashMap<String, bool>, spatial: bool) -> PyResult<(Switches, SpatialSwitches)> {
-    let get = |k: &str| -> PyResult<bool> {
-        d.get(k).copied().ok_or_else(|| PyValueError::new_err(format!("switch {k} is missing")))
-    };
-    for k in d.keys() {
-        let planar = matches!(
-            k.as_str(),
-            "cabin_suspension" | "front_suspension" | "implement" | "damping" | "friction" | "orifice_losses" | "tyre_relaxation" | "lugre"
-        );
-        let spatial_only = matches!(k.as_str(), "seat_fore_aft" | "cross_connected" | "wheel_plane_contact");
-        if !(planar || (spatial && spatial_only)) {
-            return Err(PyValueError::new_err(format!("unknown switch {k}")));
-        }
-    }
-    let sw = Switches {
-        cabin_suspension: get("cabin_suspension")?,
-        front_suspension: get("front_suspension")?,
-        implement: get("implement")?,
-        damping: get("damping")?,
-        friction: get("friction")?,
-        orifice_losses: get("orifice_losses")?,
-        tyre_relaxation: get("tyre_relaxation")?,
-        lugre: get("lugre")?,
-    };
-    let dflt = SpatialSwitches::default();
-    let ssw = SpatialSwitches {
-        seat_fore_aft: d.get("seat_fore_aft").copied().unwrap_or(dflt.seat_fore_aft),
-        cross_connected: d.get("cross_connected").copied().unwrap_or(dflt.cross_connected),
-        wheel_plane_contact: d.get("wheel_plane_contact").copied().unwrap_or(dflt.wheel_plane_contact),
-    };
-    Ok((sw, ssw))
-}
-
-fn track(dt: f64, z: &PyReadonlyArray1<f64>) -> PyResult<Track> {
-    let v = z.as_slice()?.to_vec();
-    if v.iter().any(|x| !x.is_finite()) {
-        return Err(PyValueError::new_err("road elevations must be finite"));
-    }
-    Ok(Track::new(dt, v))
-}
-
-fn check_dt(dt: f64) -> PyResult<()> {
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(PyValueError::new_err(format!("road sample spacing {dt} s must be > 0")));
-    }
-    Ok(())
-}
-
-fn road(dt: f64, front: PyReadonlyArray1<f64>, rear: PyReadonlyArray1<f64>) -> PyResult<RoadInput> {
-    check_dt(dt)?;
-    Ok(RoadInput { front: track(dt, &front)?, rear: track(dt, &rear)? })
-}
-
-/// The four wheel tracks of the spatial model: the left wheels on `front` and `rear`, the right
-/// ones on `front_right`, `rear_right` (the left ones when not given: a one-strip road).
-fn wheel_tracks(dt: f64, front: PyReadonlyArray1<f64>, rear: PyReadonlyArray1<f64>, front_right: Option<PyReadonlyArray1<f64>>, rear_right: Option<PyReadonlyArray1<f64>>) -> PyResult<WheelTracks> {
-    check_dt(dt)?;
-    let (fl, rl) = (track(dt, &front)?, track(dt, &rear)?);
-    let fr = match &front_right {
-        Some(a) => track(dt, a)?,
-        None => fl.clone(),
-    };
-    let rr = match &rear_right {
-        Some(a) => track(dt, a)?,
-        None => rl.clone(),
-    };
-    Ok(WheelTracks { tracks: [fl, fr, rl, rr] })
-}
-
-/// A road of either assembly.
-enum Road {
-    Planar(RoadInput),
-    Spatial(WheelTracks),
-}
-
-fn state(y: &PyReadonlyArray1<f64>, ny: usize) -> PyResult<Vec<f64>> {
-    let y = y.as_slice()?;
-    if y.len() != ny {
-        return Err(PyValueError::new_err(format!("state must have {ny} components, got {}", y.len())));
-    }
-    Ok(y.to_vec())
-}
-
-fn run_options(d: &HashMap<String, f64>, method: &str) -> PyResult<RunOptions> {
-    let mut o = RunOptions::default();
-    o.method = match method {
-        "dopri5" => Method::Dopri5,
-        "rk4" => Method::Rk4,
-        "ark4" => Method::Ark4,
-        "auto" => Method::Auto,
-        m => return Err(PyValueError::new_err(format!("unknown method {m:?}; allowed 'auto', 'dopri5', 'ark4', 'rk4'"))),
-    };
-    for (k, v) in d {
-        match k.as_str() {
-            "rtol" => o.rtol = *v,
-            "atol" => o.atol = *v,
-            "h" => o.h = *v,
-            "h_max" => o.h_max = *v,
-            "max_steps" => o.max_steps = *v as usize,
-            "fs" => o.fs = *v,
-            "duration" => o.duration = *v,
-            // 1: default tolerances chosen for run metrics, 0: for time histories
-            "axle_tol_factor" => o.axle_tol_factor = *v,
-            // the memory budget of the outputs [bytes] (tractor_ride.limits.OUTPUT_BUDGET)
-            "max_output_bytes" => o.max_output_bytes = *v,
-            "metrics_accuracy" => o.accuracy = if *v > 0.0 { Accuracy::Metrics } else { Accuracy::Histories },
-            _ => return Err(PyValueError::new_err(format!("unknown solver option {k}"))),
-        }
-    }
-    Ok(o)
-}
-
-/// A table of the core's defaults by accuracy and method, {"histories": {"dopri5": ..,
-/// "ark4": ..}, "metrics": {..}}, from (dopri5, ark4) for histories and for metrics.
-fn by_accuracy(py: Python<'_>, histories: (f64, f64), metrics: (f64, f64)) -> PyResult<Bound<'_, PyDict>> {
-    let d = PyDict::new(py);
-    for (acc, (dopri5, ark4)) in [("histories", histories), ("metrics", metrics)] {
-        let m = PyDict::new(py);
-        m.set_item("dopri5", dopri5)?;
-        m.set_item("ark4", ark4)?;
-        d.set_item(acc, m)?;
-    }
-    Ok(d)
-}
-
-/// `n` values of the model at time `t` [s] and state `y` over the road, filled by `f` (the common
-/// part of `CoreModel.rhs`, `.switching` and `.outputs`); a model error becomes
-/// RuntimeError(message, t, quantity).
-fn evaluate_at<'py, F>(py: Python<'py>, t: f64, y: &PyReadonlyArray1<f64>, ny: usize, n: usize, f: F) -> PyResult<Bound<'py, PyArray1<f64>>>
-where
-    F: FnOnce(&[f64], &mut [f64]) -> Result<(), ModelError>,
-{
-    let y = state(y, ny)?;
-    let mut out = vec![0.0; n];
-    f(&y, &mut out).map_err(|e| PyRuntimeError::new_err((e.message, t, e.quantity)))?;
-    Ok(out.into_pyarray(py))
-}
-
-/// What a run records: the channels by index into the assembly's channels (`nch` of them;
-/// None: all) and whether the states.
-fn recording(mut o: RunOptions, channels: Option<Vec<usize>>, states: bool, nch: usize) -> PyResult<RunOptions> {
-    if let Some(c) = channels {
-        if c.is_empty() {
-            return Err(PyValueError::new_err("channels: an empty selection records nothing; None records all"));
-        }
-        if let Some(i) = c.iter().find(|i| **i >= nch) {
-            return Err(PyValueError::new_err(format!("channel index {i} out of range (0..{nch})")));
-        }
-        o.channels = c;
-    }
-    o.states = states;
-    Ok(o)
-}
+mod control;
+mod convert;
+use convert::*;
+use control::{control_law, control_spec, controlled, held, levelling};
+use ride_core::control::SensorSpec;
 
 /// An assembly of either kind.
 enum Core {
@@ -223,122 +70,6 @@ impl CoreModel {
             Core::Spatial(m) => m.channel_names().len(),
         }
     }
-}
-
-fn result_dict<'py>(py: Python<'py>, r: RunResult, h_max: f64) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("time", r.time.into_pyarray(py))?;
-    d.set_item("channels", r.channels.into_pyarray(py))?;
-    d.set_item("channel_index", r.channel_index)?;
-    d.set_item("states", r.states.into_pyarray(py))?;
-    let s = PyDict::new(py);
-    s.set_item("n_rhs", r.stats.n_rhs)?;
-    s.set_item("n_steps", r.stats.n_steps)?;
-    s.set_item("n_accepted", r.stats.n_accepted)?;
-    s.set_item("n_rejected", r.stats.n_rejected)?;
-    s.set_item("h_smallest", r.stats.h_smallest)?;
-    s.set_item("h_largest", r.stats.h_largest)?;
-    s.set_item("n_switches", r.stats.n_switches)?;
-    s.set_item("lean_outputs", r.lean_outputs)?;
-    s.set_item("h_max", h_max)?;
-    s.set_item("method", r.options.method.name())?;
-    s.set_item("rtol", r.options.rtol)?;
-    s.set_item("atol", r.options.atol)?;
-    s.set_item("axle_tol_factor", r.options.axle_tol_factor)?;
-    d.set_item("stats", s)?;
-    Ok(d)
-}
-
-/// The valves and the loop of a controlled run from the binding's dict (SI): `rate`,
-/// `valve5_area_min`, `valve5_area_max`, `valve5_bandwidth`, `valve5_dead_time` and the same of
-/// `valve7_`, `initial`.
-fn control_spec(c: &HashMap<String, f64>) -> PyResult<ControlSpec> {
-    let get = |k: &str| c.get(k).copied().ok_or_else(|| PyValueError::new_err(format!("control: missing {k}")));
-    let valve = |v: &str| -> PyResult<ProportionalValve> {
-        ProportionalValve::new(get(&format!("{v}_area_min"))?, get(&format!("{v}_area_max"))?, get(&format!("{v}_bandwidth"))?, get(&format!("{v}_dead_time"))?)
-            .map_err(|e| PyValueError::new_err(format!("{v}: {}", e.0)))
-    };
-    let valves = if c.contains_key("valve5_area_min") { Some((valve("valve5")?, valve("valve7")?)) } else { None };
-    let valve9 = if c.contains_key("valve9_area_min") { Some(valve("valve9")?) } else { None };
-    Ok(ControlSpec { rate: get("rate")?, valves, valve9, initial: get("initial").unwrap_or(1.0) })
-}
-
-/// The levelling circuit from the binding's dict (SI): `flow`, `band`, `cutoff`, `relief`.
-fn levelling(l: &HashMap<String, f64>) -> PyResult<Levelling> {
-    let get = |k: &str| l.get(k).copied().ok_or_else(|| PyValueError::new_err(format!("levelling: missing {k}")));
-    Ok(Levelling { flow: get("flow")?, band: get("band")?, cutoff: get("cutoff")?, relief: get("relief")? })
-}
-
-/// A built-in law from its name and gains (N s/m; `alpha` [-]; `on_off` 0 or 1; `command` [-]).
-fn control_law(name: &str, g: &HashMap<String, f64>) -> PyResult<Law> {
-    let get = |k: &str| g.get(k).copied().ok_or_else(|| PyValueError::new_err(format!("law {name}: missing {k}")));
-    let on_off = g.get("on_off").copied().unwrap_or(0.0) != 0.0;
-    Ok(match name {
-        "passive" => Law::Passive { command: get("command")? },
-        "skyhook" => Law::Skyhook { c_sky: get("gain")?, on_off },
-        "groundhook" => Law::Groundhook { c_gnd: get("gain")?, on_off },
-        "hybrid" => Law::Hybrid { c_h: get("gain")?, alpha: get("alpha")?, on_off },
-        "add" => Law::Add,
-        _ => return Err(PyValueError::new_err(format!("unknown control law {name:?}"))),
-    })
-}
-
-fn log_dict<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, log: ControlLog) -> PyResult<()> {
-    d.set_item("control_time", log.time.into_pyarray(py))?;
-    d.set_item("control_commands", log.commands.into_pyarray(py))?;
-    d.set_item("control_positions", log.positions.into_pyarray(py))?;
-    d.set_item("control_signals", log.signals.into_pyarray(py))?;
-    d.set_item("control_pump", log.pump.into_pyarray(py))?;
-    d.set_item("control_level", log.level.into_pyarray(py))?;
-    Ok(())
-}
-
-/// A controlled run of one assembly: a built-in law, or the Python callable `controller(t,
-/// signals) -> commands` (signals an (n_circuits, 4) array v_body, v_axle, v_rel, a_body;
-/// commands 2 n_circuits values in [0, 1]).
-#[allow(clippy::too_many_arguments)]
-fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOptions, spec: &ControlSpec, level: Option<Levelling>, law: Law, sensors: SensorSpec, controller: Option<Py<PyAny>>) -> PyResult<Bound<'py, PyDict>> {
-    let level = level.as_ref();
-    let (res, log) = match controller {
-        None => {
-            let (v5, v7) = spec.valves.unwrap_or((ProportionalValve { area_min: 1.0, area_max: 1.0, bandwidth: 1.0, dead_time: 0.0 }, ProportionalValve { area_min: 1.0, area_max: 1.0, bandwidth: 1.0, dead_time: 0.0 }));
-            let ctl = law_controller(m, law, v5, v7, 1.0 / spec.rate, sensors, spec.initial);
-            py.detach(|| run_controlled(m, r, o, spec, level, ctl)).map_err(solve_err)?
-        }
-        Some(cb) => {
-            let nc = m.n_circuits();
-            let ctl = |t: f64, sig: &[Signals], out: &mut [f64]| -> Result<(), SolveError> {
-                let flat: Vec<f64> = sig.iter().flat_map(|s| [s.v_body, s.v_axle, s.v_rel, s.a_body]).collect();
-                let arr = flat.into_pyarray(py).reshape([nc, 4]).map_err(|e| SolveError { message: e.to_string(), time: t, quantity: "control".into() })?;
-                let got = cb.call1(py, (t, arr)).and_then(|v| v.extract::<Vec<f64>>(py)).map_err(|e| SolveError { message: format!("the controller failed: {e}"), time: t, quantity: "control".into() })?;
-                if got.len() != out.len() {
-                    let valves = if out.len() == 3 * nc { "5, 7 and 9" } else { "5 and 7" };
-                    return Err(SolveError { message: format!("the controller returned {} commands, expected {} (valves {valves} of each of the {nc} circuits)", got.len(), out.len()), time: t, quantity: "control".into() });
-                }
-                out.copy_from_slice(&got);
-                Ok(())
-            };
-            run_controlled(m, r, o, spec, level, ctl).map_err(solve_err)?
-        }
-    };
-    let d = result_dict(py, res, effective_h_max(m, o))?;
-    log_dict(py, &d, log)?;
-    Ok(d)
-}
-
-/// A run with the valves held at the passive law's command, in one piece (no loop).
-fn held<'py, M: RideModel>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOptions, spec: &ControlSpec, law: Law) -> PyResult<Bound<'py, PyDict>> {
-    let Law::Passive { command } = law else { return Err(PyValueError::new_err("fixed valves need the passive law")) };
-    let (v5, v7) = spec.valves.ok_or_else(|| PyValueError::new_err("fixed valves need the valves"))?;
-    let areas = vec![(v5.area(command), v7.area(command)); m.n_circuits().max(1)];
-    let mv = m.with_valves(&areas).ok_or_else(|| PyValueError::new_err("a controlled run needs the front suspension (case IV) with its orifice losses on"))?;
-    // a controlled valve 9 is held at the initial position with the passive law
-    let mv = match spec.valve9 {
-        Some(v9) => mv.with_valve9(&vec![v9.area(spec.initial); areas.len()]),
-        None => mv,
-    };
-    let res = py.detach(|| run_from(&mv, r, o, &mv.initial_state())).map_err(solve_err)?;
-    result_dict(py, res, effective_h_max(&mv, o))
 }
 
 #[pymethods]

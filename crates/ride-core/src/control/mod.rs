@@ -8,10 +8,14 @@
 //! coefficient c pushes the body with -c v_rel and the axle with +c v_rel.
 //!
 //! The laws are pure functions of one control update; the control loop (a fixed rate, the
-//! command held between updates, the valves' dynamics of `elements/valve.rs`) is the run's.
+//! command held between updates, the valves' dynamics of `elements/valve.rs`, the levelling
+//! pump) is [`run`].
 
 pub mod laws;
+pub mod run;
 pub mod sensor;
+
+pub use run::{run_controlled, ControlLog, ControlSpec, Levelling};
 
 use crate::assembly::RideModel;
 use crate::elements::valve::ProportionalValve;
