@@ -82,6 +82,9 @@ pub(crate) fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &
                     let valves = if out.len() == 3 * nc { "5, 7 and 9" } else { "5 and 7" };
                     return Err(SolveError { message: format!("the controller returned {} commands, expected {} (valves {valves} of each of the {nc} circuits)", got.len(), out.len()), time: t, quantity: "control".into() });
                 }
+                if got.iter().any(|c| !c.is_finite()) {
+                    return Err(SolveError { message: format!("the controller failed: it returned a non-finite command {got:?}"), time: t, quantity: "control".into() });
+                }
                 out.copy_from_slice(&got);
                 Ok(())
             };

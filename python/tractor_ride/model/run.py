@@ -383,11 +383,8 @@ def _simulate_controlled(core, ctl, lev, a, extra, options, solver, duration, se
             reset()
     call = step if step is not None else law
 
-    def controller(t, signals):
-        out = np.asarray(call(t, signals), dtype=float).ravel()
-        if not np.all(np.isfinite(out)):
-            raise ValueError(f"it returned a non-finite command {out.tolist()} at t = {t:.6g} s")
-        return out.tolist()
+    def controller(t, signals):  # (the core refuses a non-finite command)
+        return np.asarray(call(t, signals), dtype=float).ravel().tolist()
 
     return core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
                                     ctl.core_spec(), "passive", {"command": ctl.initial},
