@@ -93,6 +93,30 @@ def test_the_valves_follow_their_lag_and_the_commands_their_limits():
         np.testing.assert_allclose(u[1:], x, rtol=0, atol=2e-3)
 
 
+def test_a_controller_whose_commands_leave_their_limits_warns():
+    # rule "controller commands": a controller returning a damping in N s/m (above 1) and a
+    # negative value has both clipped, counted and reported; one that stays within [0, 1],
+    # its ends included, does not warn
+    import warnings
+
+    def demand(t, s):  # a skyhook's demand in N s/m, or -1 where not realised
+        vb, _, vr, _ = s[0]
+        d = 4000.0 * vb / vr if vb * vr > 0 else -1.0
+        return [d, d]
+
+    with pytest.warns(tr.PlausibilityWarning, match="were outside \\[0, 1\\]") as got:
+        res = tr.simulate(None, ROAD, 2.0, control=control.Control(demand, rate=200.0), **RUN)
+    n = res.control.time.size
+    clipped = sum(int(np.sum(np.isin(c, (0.0, 1.0)))) for c in res.control.commands.values())
+    # every command was clipped to an end (a demand of exactly 0 or 1 N s/m does not occur)
+    assert f"{clipped} of the controller's {2 * n} commands" in str(got[0].message)
+    assert "from -1 to" in str(got[0].message)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tr.PlausibilityWarning)
+        tr.simulate(None, ROAD, 2.0, control=control.Control(
+            lambda t, s: [float(t > 4.0), 0.0], rate=200.0), **RUN)
+
+
 def test_a_dead_time_delays_the_valves_by_whole_periods():
     seen = []
 

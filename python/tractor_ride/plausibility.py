@@ -140,6 +140,15 @@ RULES: tuple[Rule, ...] = (
          "a stroke beyond what the linkage can reach stretches the rod's spring instead of "
          "raising the links (CF700: 150 mm raise the rod force to 1.04 times, 300 mm to 42 "
          "times, 268 kN)", "tr.simulate (the runs that record lift_rod_force)"),
+    Rule("controller commands", "the commands a controller of one's own returns (tr.control.Control "
+                                "with a callable or an object with step())",
+         "0 <= command <= 1 (0 the valve at its smallest area, 1 fully open)", "warn",
+         "the valves clip a command outside to their end, so a controller that returns a damping "
+         "[N s/m], a current or an area runs with its valves at an end and gives numbers that "
+         "look controlled: one returning a skyhook's demand of 4 kN s/m in N s/m had 68 % of its "
+         "commands above 1, clipped open, and a seat Wk RMS of 0.932 m/s^2 against the built-in "
+         "skyhook's 0.915 (case IV, class D at 2 m/s, 100 m, 200 Hz)",
+         "tr.simulate, tr.simulate_many and the studies (controllers of one's own)"),
 )
 
 

@@ -73,6 +73,7 @@ fn log_dict<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, log: ControlLog) -> Py
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &M::Road, o: &RunOptions, spec: &ControlSpec, level: Option<Levelling>, law: Law, sensors: SensorSpec, controller: Option<Py<PyAny>>, y0: Option<&[f64]>) -> PyResult<Bound<'py, PyDict>> {
     let level = level.as_ref();
+    let mut clipped: Option<[f64; 4]> = None;
     let (res, log) = match controller {
         None => {
             let (v5, v7) = spec.valves.unwrap_or((ProportionalValve { area_min: 1.0, area_max: 1.0, bandwidth: 1.0, dead_time: 0.0 }, ProportionalValve { area_min: 1.0, area_max: 1.0, bandwidth: 1.0, dead_time: 0.0 }));
@@ -89,6 +90,9 @@ pub(crate) fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &
         }
         Some(cb) => {
             let nc = m.n_circuits();
+            // the commands outside [0, 1] the valves clip: how many of how many, and the
+            // lowest and highest (the plausibility rule "controller commands")
+            let mut outside = (0usize, 0usize, f64::INFINITY, f64::NEG_INFINITY);
             let ctl = |t: f64, sig: &[Signals], out: &mut [f64]| -> Result<(), SolveError> {
                 let flat: Vec<f64> = sig.iter().flat_map(|s| [s.v_body, s.v_axle, s.v_rel, s.a_body]).collect();
                 let arr = flat.into_pyarray(py).reshape([nc, 4]).map_err(|e| SolveError { message: e.to_string(), time: t, quantity: "control".into() })?;
@@ -105,14 +109,27 @@ pub(crate) fn controlled<'py, M: RideModel + Clone>(py: Python<'py>, m: &M, r: &
                 if got.iter().any(|c| !c.is_finite()) {
                     return Err(SolveError { message: format!("the controller failed: it returned a non-finite command {got:?}"), time: t, quantity: "control".into() });
                 }
+                for c in &got {
+                    outside.1 += 1;
+                    outside.2 = outside.2.min(*c);
+                    outside.3 = outside.3.max(*c);
+                    if !(0.0..=1.0).contains(c) {
+                        outside.0 += 1;
+                    }
+                }
                 out.copy_from_slice(&got);
                 Ok(())
             };
-            run_controlled(m, r, o, spec, level, y0, ctl).map_err(solve_err)?
+            let ran = run_controlled(m, r, o, spec, level, y0, ctl).map_err(solve_err)?;
+            clipped = Some([outside.0 as f64, outside.1 as f64, outside.2, outside.3]);
+            ran
         }
     };
     let d = result_dict(py, res, effective_h_max(m, o))?;
     log_dict(py, &d, log)?;
+    if let Some(c) = clipped {
+        d.set_item("control_outside", c.to_vec())?;
+    }
     Ok(d)
 }
 

@@ -179,7 +179,8 @@ class Control:
         spatial model's left then right cylinder) and the columns ``v_body``, ``v_axle``,
         ``v_rel`` [m/s] and ``a_body`` [m/s^2] (exact model signals: no sensor model), it
         returns the commands [0, 1] of valves 5 and 7 of each circuit (2 values per circuit,
-        clipped); ``reset()`` is called before the run.
+        clipped to [0, 1], with a PlausibilityWarning that counts the commands outside);
+        ``reset()`` is called before the run.
     valve5, valve7 : Valve
         The proportional valves (default :class:`Valve`).
     valve9 : Valve, optional

@@ -148,3 +148,26 @@ def check_lift(channels, stacklevel: int = 4) -> None:
              f"beyond {LIFT_FORCE_FACTOR:g} times: the lift's stroke goes beyond what the linkage "
              f"can reach, and the rod's spring is stretched instead of the links raised (give a "
              f"shorter stroke)", stacklevel)
+
+
+def check_commands(outside, stacklevel: int = 4) -> None:
+    """Warn when a controller of one's own returned commands outside [0, 1], which the valves
+    clip to their ends (rule "controller commands").
+
+    Parameters
+    ----------
+    outside : sequence of 4 float or None
+        From the core: the number of commands outside [0, 1], the number of commands, and the
+        lowest and the highest command [-]; None (a built-in law): nothing to judge.
+    stacklevel : int
+        Of the warning.
+    """
+    if outside is None:
+        return
+    n_out, n_all, lo, hi = (float(v) for v in outside)
+    if n_out > 0:
+        warn(f"{int(n_out)} of the controller's {int(n_all)} commands ({n_out / n_all:.1%}) were "
+             f"outside [0, 1] (from {lo:.4g} to {hi:.4g}) and were clipped to the valves' ends: a "
+             f"command is the valve's opening, 0 at its smallest area to 1 fully open, not a "
+             f"damping [N s/m], a current or an area; the run is that of the clipped commands",
+             stacklevel)
