@@ -148,7 +148,7 @@ RULES: tuple[Rule, ...] = (
          "look controlled: one returning a skyhook's demand of 4 kN s/m in N s/m had 68 % of its "
          "commands above 1, clipped open, and a seat Wk RMS of 0.932 m/s^2 against the built-in "
          "skyhook's 0.915 (case IV, class D at 2 m/s, 100 m, 200 Hz)",
-         "tr.simulate, tr.simulate_many and the studies (controllers of one's own)"),
+         "tr.simulate and tr.simulate_many (the studies take built-in laws only)"),
 )
 
 
