@@ -21,7 +21,11 @@ the valve's small resistance), then skyhook and groundhook at gains of 2-128 kN 
 20-Hz valves, 30-Hz sensors): the seat Wk RMS, the strut deflection RMS and the front dynamic
 tyre load RMS, each against the passive axle's.
 
-Usage: python benchmarks/control.py [--repeat 5] [--no-gains] [--dump DIR]
+Evaluations (``--evaluations``): a skyhook and a command held through the loop against the
+passive run, by control rate (50 Hz to 1 kHz) and by road (ISO 8608 classes C-E at 2 and
+4 m/s): the figures of benchmarks/README.md, "Controlled runs", that do not depend on the host.
+
+Usage: python benchmarks/control.py [--repeat 5] [--no-gains] [--dump DIR] [--evaluations]
 """
 
 from __future__ import annotations
@@ -68,11 +72,40 @@ def _dump(out, road, chans):
     print(f"wrote {d}: cargo run --release --example control_bench -- {d} skyhook 200")
 
 
+def _evaluations(tr, control, run):
+    """The evaluations of f of a skyhook of 4 kN s/m and of a command held through the loop
+    (a controller of one's own returning 1) against the passive run's: by control rate on class
+    D at 2 m/s, and by road (classes C-E at 2 and 4 m/s) at 200 and 500 Hz; 100 m, seed 1.
+    Evaluations do not depend on the host."""
+
+    def evals(road, v, ctl):
+        return tr.simulate(None, road, v, control=ctl, **run).meta["solver"]["n_rhs"]
+
+    road = tr.road.iso8608("D", length=100.0, seed=1)
+    n0 = evals(road, 2.0, control.Passive(1.0))
+    print(f"class D at 2 m/s: the passive run {n0} evaluations")
+    print("rate [Hz]  skyhook          held command     skyhook / held")
+    for rate in (50.0, 100.0, 150.0, 200.0, 500.0, 1000.0):
+        sky = evals(road, 2.0, control.Control(control.Skyhook(4000.0), rate=rate))
+        held = evals(road, 2.0, control.Control(lambda t, s: [1.0, 1.0], rate=rate))
+        print(f"{rate:9g}  {sky:7d} x{sky / n0:.3f}  {held:7d} x{held / n0:.3f}  x{sky / held:.3f}")
+    print("\nroad  speed  passive: evaluations, steps a second  skyhook 200 Hz  500 Hz")
+    for cls in ("C", "D", "E"):
+        rd = tr.road.iso8608(cls, length=100.0, seed=1)
+        for v in (2.0, 4.0):
+            p = tr.simulate(None, rd, v, control=control.Passive(1.0), **run)
+            n, steps = p.meta["solver"]["n_rhs"], p.meta["solver"]["n_steps"] / p.meta["duration"]
+            r = [evals(rd, v, control.Control(control.Skyhook(4000.0), rate=f)) / n for f in (200.0, 500.0)]
+            print(f"{cls:4s}  {v:3g} m/s  {n:7d}, {steps:4.0f}                      x{r[0]:.2f}           x{r[1]:.2f}")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--repeat", type=int, default=5, help="runs per cost figure (the minimum)")
     ap.add_argument("--no-gains", dest="gains", action="store_false", help="only the cost")
     ap.add_argument("--dump", metavar="DIR", help="write the cost runs' inputs for examples/control_bench.rs and stop")
+    ap.add_argument("--evaluations", action="store_true",
+                    help="the evaluations of f by control rate and by road (no timing) and stop")
     args = ap.parse_args(argv)
     os.environ.setdefault("RAYON_NUM_THREADS", "1")
     import warnings
@@ -86,6 +119,9 @@ def main(argv=None) -> int:
     run = dict(case="IV", channels=chans, states=False)
     if args.dump:
         _dump(args.dump, road, chans)
+        return 0
+    if args.evaluations:
+        _evaluations(tr, control, run)
         return 0
     tr.simulate(None, road, 2.0, duration=3.0, **run)  # imports, first-run cost
     t_pass, r = _best(lambda: tr.simulate(None, road, 2.0, control=control.Passive(1.0), **run), args.repeat)
