@@ -44,10 +44,12 @@ size = int(sys.argv[2] if len(sys.argv) > 2 else os.environ.get("TRACTOR_RIDE_PA
 # A product grid of the three strut variables, valve 9 closed and open: ``k^3 x 2`` points
 # about ``size``. ``method="spectral"`` evaluates each point with ``ride_spectrum`` in worker
 # processes (each iteration started from its neighbour's fixed point); the table has the
-# metrics of ``Response.comfort()`` that a spectrum defines, and ``valid``, the spectral
-# result's own flag: False where a stop strike or a tyre lift-off is more likely than 1 % or
-# the seal's presliding (which the equivalent law leaves out) is significant. The time domain
-# is then the answer; the front is drawn from the flag-clear points.
+# metrics of ``Response.comfort()`` that a spectrum defines, ``valid``, the spectral
+# result's own flag (False where a stop strike or a tyre lift-off is more likely than 1 % or
+# the seal's presliding, which the equivalent law leaves out, is significant), and
+# ``tyre_loads_valid``, the tyre loads' own, stricter flag (also False where the seal's
+# friction is of the size of the tyre's dynamic load). The time domain is then the answer; an
+# objective being a tyre load, the front is drawn from the points whose tyre flag is clear.
 
 k = max(2, round((size / 2) ** (1 / 3)))
 vary = {"strut.accumulator_volume": [f"{v:.4f} L" for v in np.linspace(0.3, 1.0, k)],
@@ -62,7 +64,7 @@ seconds = time.perf_counter() - t0
 table = search.ok
 print(f"{len(search)} spectral evaluations in {seconds:.1f} s "
       f"({1e3 * seconds / len(search):.2f} ms each), {int(table['valid'].sum())} with the "
-      f"flag clear")
+      f"flag clear, {int(table['tyre_loads_valid'].sum())} with the tyre loads' flag clear")
 
 # %%
 # The front
@@ -71,7 +73,7 @@ print(f"{len(search)} spectral evaluations in {seconds:.1f} s "
 # a point is on the front when its tyre load is below that of every point before it.
 
 objectives = ["seat_wk_rms", "front_tyre_dynamic_load_rms"]
-clear = table[table["valid"].astype(bool)].sort_values(objectives)
+clear = table[table["tyre_loads_valid"].astype(bool)].sort_values(objectives)
 tyre = clear["front_tyre_dynamic_load_rms"].to_numpy()
 on_front = tyre < np.minimum.accumulate(np.concatenate(([np.inf], tyre[:-1])))
 front = clear[on_front].reset_index(drop=True)
@@ -84,8 +86,9 @@ print(f"{len(front)} designs on the front")
 # (:func:`~tractor_ride.studies.spectral_study.confirm_road`: an ISO
 # 8608 profile of the class, seed 0, 120 s at 2 m/s). The spectral metrics are expectations
 # over every road of the class; one road of 120 s scatters about them by about 1-2 %
-# (validation.md, "Spectral ride metrics": the spectral seat Wk RMS within 2.7 % of long
-# time-domain runs wherever the flag is clear, the front tyre load within 8.7 %).
+# (validation.md, "Spectral ride metrics": the spectral seat Wk RMS within 2.1 % of long
+# time-domain runs wherever the flag is clear, the front tyre load within 2.4 % wherever its
+# own flag is).
 
 pick = np.unique(np.round(np.linspace(0, len(front) - 1, min(5, len(front)))).astype(int))
 chosen = front.iloc[pick]
@@ -109,11 +112,11 @@ print(shown.to_string(float_format=lambda v: f"{v:.4g}"))
 front.to_csv(out / "pareto_front.csv", index=False)
 
 # %%
-# The figure: every flag-clear design, the front, and the confirming runs.
+# The figure: every design whose tyre flag is clear, the front, and the confirming runs.
 
 fig, ax = plt.subplots(figsize=(7, 4.5))
 ax.scatter(clear["seat_wk_rms"], clear["front_tyre_dynamic_load_rms"], s=2, c="0.75",
-           label=f"{len(clear)} designs (flag clear)", rasterized=True)
+           label=f"{len(clear)} designs (tyre flag clear)", rasterized=True)
 ax.plot(front["seat_wk_rms"], front["front_tyre_dynamic_load_rms"], "-", color="C0",
         label="Pareto front (spectral)")
 conf = front[front["confirmed"]]

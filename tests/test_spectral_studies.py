@@ -95,6 +95,26 @@ def test_spectral_optimise_front_and_its_confirmation():
         assert not np.any(np.all(f <= f[i], axis=1) & np.any(f < f[i], axis=1))
 
 
+def test_a_tyre_load_is_judged_by_its_own_flag_in_the_ranking_and_the_front():
+    # on class B at 1 m/s the open valve 9's seal sticks and its spectral front tyre loads come
+    # out 18-21 % low with tyre_loads_valid raised (valid clear): ranked by the tyre load the
+    # confirming runs are the points whose tyre flag is clear, and an optimisation of the tyre
+    # load keeps the flagged designs out of its front (before: 14 of 14 front designs flagged,
+    # their tyre loads 5-21 % below the time domain's)
+    vary = {"strut.orifice_diameter": ["1.5 mm", "2.4 mm", "3.5 mm"]}
+    res = tr.studies.sweep(None, "B", 1.0, vary=vary, valve9=["closed", "open"],
+                           method="spectral", confirm=2, rank="front_tyre_dynamic_load_rms",
+                           duration=20.0)
+    t = res.table
+    assert (~t["tyre_loads_valid"]).sum() >= 2 and t["valid"].all()
+    assert t.loc[~t["tyre_loads_valid"], "front_tyre_dynamic_load_rms"].min() < \
+        t.loc[t["tyre_loads_valid"], "front_tyre_dynamic_load_rms"].min()  # the flagged rank first
+    assert t.loc[t["confirmed"], "tyre_loads_valid"].all() and t["confirmed"].sum() == 2
+    opt = tr.studies.optimise(None, "B", 1.0, pop_size=12, generations=3, method="spectral")
+    assert (~opt.history["tyre_loads_valid"]).any()
+    assert len(opt.table) and opt.table["tyre_loads_valid"].all()
+
+
 def test_spectral_method_refusals():
     with pytest.raises(ParameterError, match="method = 'fast'"):
         tr.studies.sweep(None, "C", 2.0, vary=VARY, method="fast")

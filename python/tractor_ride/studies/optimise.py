@@ -28,7 +28,7 @@ from ..errors import ParameterError, TractorRideError
 from .executor import Settings
 from .points import METRICS, _base_params, check_axes, check_name, si_value
 from .spectral_study import confirm_road as _confirm_road
-from .spectral_study import spectral_records, with_time_metrics
+from .spectral_study import _validity_flag, spectral_records, with_time_metrics
 from .sweep import _check_study, run_points
 
 __all__ = ["DEFAULT_VARIABLES", "DEFAULT_OBJECTIVES", "ParetoResult", "optimise", "bounds_si"]
@@ -120,10 +120,14 @@ class ParetoResult:
                 f"{len(self.history)} evaluations)")
 
 
-def _front(history, objectives):
+def _front(history, objectives, flag=None):
+    """The non-dominated designs of ``history`` in ``objectives``, of those that ran (and,
+    given ``flag``, whose spectral flag of that name is clear)."""
     from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
 
     ok = history[history["status"] == "ok"].drop_duplicates("hash")
+    if flag is not None:
+        ok = ok[ok[flag].astype(bool)]
     if ok.empty:
         return ok
     F = ok[list(objectives)].to_numpy(float)
@@ -185,7 +189,10 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
         :class:`~tractor_ride.spectral.RoadSpectrum` or a profile), in worker processes, not
         through the store (``store``, ``cluster``, ``control``, ``levelling``, ``events``
         refused); the history adds ``valid``, ``tyre_loads_valid`` (the tyre loads' own flag),
-        ``p_max`` and ``presliding``.
+        ``p_max`` and ``presliding``. A design whose flag that judges the objectives is raised
+        (``tyre_loads_valid`` where an objective is a tyre load, else ``valid``) is infeasible:
+        it stays in the history but not in the front (none clear: an empty front and a
+        PlausibilityWarning).
     confirm : int
         Spectral method: run ``confirm`` designs of the front (spread evenly along it by the
         first objective) in the time domain in the same call; the front's rows get
@@ -232,6 +239,7 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
     seed = limits.integer(seed, "seed", 0, 2**32 - 1)
     speed = limits.speed(speed)
     spectral = method == "spectral"
+    flag = _validity_flag(objectives)
     if method not in ("time", "spectral"):
         raise ParameterError(f"method = {method!r}: allowed 'time', 'spectral'")
     if spectral:
@@ -321,7 +329,9 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
             m = rec.get("metrics") or {}
             if rec["status"] == "ok" and all(math.isfinite(m.get(o, math.nan)) for o in objectives):
                 F[i] = [m[o] for o in objectives]
-                G[i] = -1.0
+                # a spectral design whose flag judging the objectives is raised is infeasible:
+                # its objectives are not to be trusted (the tyre loads 9-21 % low)
+                G[i] = -1.0 if not spectral or rec.get(flag, False) else 1.0
             row = {"generation": gen, **{k: pts[i][k] for k in spec}}
             row.update({k: float(m.get(k, math.nan)) for k in METRICS})
             row.update(status=rec["status"], error=rec.get("error", "") or "", hash=rec["hash"])
@@ -335,7 +345,14 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
         algorithm.tell(infills=pop)
         gen += 1
     history = pd.DataFrame(rows)
-    front = _front(history, objectives)
+    front = _front(history, objectives, flag if spectral else None)
+    if spectral and front.empty and (history["status"] == "ok").any():
+        from ..plausibility import warn
+
+        warn(f"no design of the {len(history)} evaluated has its spectral flag {flag!r} clear "
+             f"(the flag that judges {', '.join(objectives)}): the equivalent linearisation's "
+             f"values are not to be trusted there, so the front is empty; the history holds "
+             f"them, and method='time' runs the designs in the time domain", stacklevel=2)
     cols = list(spec) + objectives
     table = front[cols + [c for c in ("hash",) if c in front]] if not front.empty else \
         pd.DataFrame(columns=cols + ["hash"])

@@ -329,6 +329,14 @@ def spectral_records(base, road, pts, *, model: str = "planar", switches=None, j
     return recs
 
 
+def _validity_flag(metrics) -> str:
+    """The flag of a spectral record that judges ``metrics`` (names of
+    ``Response.comfort()``): ``tyre_loads_valid`` where any of them is a tyre load's (their own,
+    stricter flag: the tyre loads come out 9-21 % low where only it is raised; validation.md,
+    "Spectral ride metrics"), else ``valid``."""
+    return "tyre_loads_valid" if any("tyre" in m for m in metrics) else "valid"
+
+
 def with_time_metrics(table, rows, timed, metrics):
     """A copy of a spectral study's ``table`` with its confirming time-domain runs: the rows
     ``rows`` (index labels) get ``confirmed`` (their run ok) and ``<metric>_time`` of each

@@ -26,7 +26,8 @@ from .keys import _settings_key, inputs_hash, road_hash
 from .points import (METRICS, STUDY_VARIABLES, _as_list, _base_params, _point_row, check_axes,
                      check_points, control_values, points, resolve_point, si_value,
                      table_metrics)
-from .spectral_study import confirm_road, spectral_records, spectral_workers, with_time_metrics
+from .spectral_study import (_validity_flag, confirm_road, spectral_records, spectral_workers,
+                             with_time_metrics)
 from .store import Store, _utc, package_version
 
 __all__ = ["SweepResult", "sweep", "run_points", "study_definition"]
@@ -370,10 +371,12 @@ def _spectral_sweep(params, road, speed, vary, *, mode, case, valve9, metrics, j
 
 def _confirm(table, recs, base, road, n, rank, mets, given_road, *, duration, fs, solver,
              model, switches, jobs):
-    """Run the ``n`` best spectral points (flag clear first, then smallest ``rank``) in the
-    time domain; their rows get ``confirmed`` and ``<metric>_time``."""
+    """Run the ``n`` best spectral points (the flag that judges ``rank`` clear first:
+    ``tyre_loads_valid`` for a tyre load, else ``valid``; then smallest ``rank``) in the time
+    domain; their rows get ``confirmed`` and ``<metric>_time``."""
     ok = table[table["status"] == "ok"]
-    order = ok.assign(_flag=~ok["valid"].astype(bool)).sort_values(["_flag", rank]).index[:n]
+    flag = _validity_flag([rank])
+    order = ok.assign(_flag=~ok[flag].astype(bool)).sort_values(["_flag", rank]).index[:n]
     pts = [dict(recs[i]["point"]) for i in order]
     for p in pts:  # the resolved row: SI values, the valve as its diameter
         p.pop("valve9_diameter", None)
@@ -509,7 +512,8 @@ def sweep(params, road, speed=2.0, vary=None, *, mode: str = "product", case="IV
         apply to the confirming runs; ``seal="steady"`` among the keywords chooses the seal's
         steady-sliding equivalent (``ride_spectrum``'s ``seal``).
     confirm : int
-        Spectral method: run the ``confirm`` best points (smallest ``rank``, flag clear first)
+        Spectral method: run the ``confirm`` best points (smallest ``rank``, those whose flag
+        judging ``rank`` is clear first: ``tyre_loads_valid`` for a tyre load, else ``valid``)
         also in the time domain, in the same call; their rows get ``confirmed`` True and the
         time domain's metrics as ``<metric>_time``.
     rank : str
