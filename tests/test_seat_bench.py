@@ -91,6 +91,23 @@ def test_the_suspension_seat_in_the_tractor_lowers_the_seat_vibration():
     assert sus["seat"] < 1.0 < lin["seat"]
 
 
+def test_a_record_sampled_faster_than_the_bench_folds_nothing_into_its_band():
+    # reference: the same record without its 150-Hz content. Resampled from 1 kHz to the
+    # bench's 200 Hz a 150-Hz component would fold to 50 Hz (inside Wk's band: SEAT 0.732, the
+    # table Wk doubled, before the anti-alias low-pass); low-passed first it is gone
+    t = np.arange(0.0, 30.0, 1e-3)
+    slow = 0.5 * np.sin(2 * np.pi * 3.0 * t)
+    res = tr.seat.bench(P, (t, slow + 3.0 * np.sin(2 * np.pi * 150.0 * t)))
+    ref = tr.seat.bench(P, (t, slow))
+    assert res.meta["table"]["anti_alias_cutoff"] == pytest.approx(80.0)
+    assert res.seat_factor == pytest.approx(ref.seat_factor, rel=1e-3)
+    assert res.seat_wk_rms == pytest.approx(ref.seat_wk_rms, rel=1e-3)
+    # a record at the bench's own rate is not filtered
+    t2 = np.arange(0.0, 30.0, 1 / 200.0)
+    own = tr.seat.bench(P, (t2, 0.5 * np.sin(2 * np.pi * 3.0 * t2)))
+    assert "anti_alias_cutoff" not in own.meta["table"]
+
+
 def test_end_stop_impacts_are_counted():
     # a 10-Hz table of +-80 mm under a 1.4-Hz seat: the driver barely moves, so the seat
     # strikes both buffers (free travel 50 mm) on every cycle: two entries a cycle

@@ -173,6 +173,25 @@ def _table_from_run(res):
     return np.asarray(res.time), np.asarray(z), np.asarray(zd), np.gradient(np.asarray(zd), 1.0 / fs), fs
 
 
+#: Cut-off of the low-pass a record sampled above the bench's rate passes before it is
+#: resampled, over the bench's Nyquist frequency [-] (:func:`_anti_alias`).
+ANTI_ALIAS_FRACTION = 0.8
+
+
+def _anti_alias(acc, rate, fs):
+    """``acc`` [m/s^2] sampled at ``rate`` [Hz] through an eighth-order Butterworth low-pass at
+    :data:`ANTI_ALIAS_FRACTION` of the Nyquist frequency of ``fs`` [Hz] < ``rate``, forward and
+    backward (no phase; scipy.signal.sosfiltfilt), so that resampling it to ``fs`` folds no
+    content above fs/2 into the band; returns it and the cut-off [Hz]. At fs = 200 Hz the
+    cut-off is 80 Hz, the top of the Wk band (ISO 2631-1 Table 1), and content at 150 Hz is
+    attenuated by 87 dB."""
+    from scipy.signal import butter, sosfiltfilt
+
+    cutoff = ANTI_ALIAS_FRACTION * fs / 2.0
+    sos = butter(8, cutoff, fs=rate, output="sos")
+    return sosfiltfilt(sos, acc), cutoff
+
+
 def bench(params=None, table="ag1", *, duration=60.0, fs=200.0, seed: int = 0, rtol: float = 1e-8,
           damping: bool = True, human=None, seat_mass=0.0) -> BenchResult:
     """Run the seat and its driver on a vibration table.
@@ -188,7 +207,8 @@ def bench(params=None, table="ag1", *, duration=60.0, fs=200.0, seed: int = 0, r
         ``"em9"``, ``"it1"``-``"it4"``; seeded), ``("sweep", f0, f1, amplitude)`` a logarithmic
         sine sweep from f0 to f1 [Hz] of acceleration amplitude [m/s^2]
         (:func:`~tractor_ride.seat.inputs.sine_sweep`), ``(t, acc)`` a floor acceleration of
-        one's own (time [s] uniform, acceleration [m/s^2]; resampled to ``fs``), or a
+        one's own (time [s] uniform, acceleration [m/s^2]; resampled to ``fs``, through an
+        anti-alias low-pass at 0.8 times fs/2 where sampled faster), or a
         :class:`~tractor_ride.response.Response` of a tractor run with its states: the motion
         of its seat base on the cabin floor (the run's own parameters unless ``params``).
     duration, fs, seed
@@ -251,9 +271,12 @@ def bench(params=None, table="ag1", *, duration=60.0, fs=200.0, seed: int = 0, r
             step = np.diff(t_in)
             if not (np.all(step > 0) and np.ptp(step) <= 1e-6 * step.mean()):
                 raise ParameterError("table = (t, acc): the time must rise at a uniform interval")
+            rate = float(1.0 / step.mean())
+            what = {"kind": "floor acceleration", "rate_given": rate}
+            if rate > fs_ * (1.0 + 1e-9):
+                a_in, what["anti_alias_cutoff"] = _anti_alias(a_in, rate, fs_)
             t = np.arange(0.0, t_in[-1] - t_in[0] + 0.5 / fs_, 1.0 / fs_)
             z, zd, a = integrate_acceleration(np.interp(t, t_in - t_in[0], a_in), fs_)
-            what = {"kind": "floor acceleration", "rate_given": float(1.0 / step.mean())}
         else:
             raise ParameterError(f"table = {table!r}: a laboratory input's name ({', '.join(INPUTS)}), "
                                  f"('sweep', f0, f1, amplitude), (t, acc) or a tractor run")
