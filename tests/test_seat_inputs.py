@@ -184,6 +184,21 @@ def test_table_motion_integrates_to_zero_mean_velocity_and_displacement():
         assert np.sqrt(np.mean(err ** 2)) < 0.01 * np.sqrt(np.mean(dx ** 2))
 
 
+def test_table_motion_has_no_drift_from_its_tapers():
+    # reference: the untapered record, integrated the same way. The tapers' leakage into the
+    # lowest bins, integrated twice, was a drift of 29-58 mm RMS (71-146 mm peak) on ag2
+    # against the untapered record's 9.0-9.4 mm; without the content below a quarter of the
+    # band's lower edge the two agree within 2 %
+    for seed in (1, 2, 3):
+        _, z, _, a = si.table_motion("ag2", 60.0, 200.0, seed=seed)
+        _, raw = si.table_input("ag2", 60.0, 200.0, seed=seed, taper=0.0)
+        z0 = si.integrate_acceleration(raw, 200.0)[0]
+        assert np.std(z) == pytest.approx(np.std(z0), rel=0.02), seed
+        assert np.max(np.abs(z)) < 0.04
+        _, acc = si.table_input("ag2", 60.0, 200.0, seed=seed)
+        assert np.allclose(a, acc - acc.mean(), atol=1e-14)  # the acceleration is the input's
+
+
 def test_sine_sweep_frequency_follows_the_log_law():
     f0, f1, duration, fs = 0.5, 20.0, 120.0, 400.0
     t, acc = si.sine_sweep(f0, f1, duration, "1.5 m/s2", fs)

@@ -301,7 +301,14 @@ def table_motion(name: str, duration=60.0, fs=200.0, seed: int = 0, taper=0.5):
 
     The acceleration of :func:`table_input` (same arguments, same record) less its mean; the
     velocity and displacement integrated from it in the frequency domain over the record as
-    one period, ``V = A / (j 2 pi f)``, ``Z = V / (j 2 pi f)``, zero at 0 Hz (zero mean).
+    one period, ``V = A / (j 2 pi f)``, ``Z = V / (j 2 pi f)``, zero at 0 Hz (zero mean) and
+    below a quarter of the class's band's lower edge (:data:`TABLE_LOW_FRACTION`): the
+    tapers leak a little of the record into the lowest bins (2.5e-5 of the acceleration's
+    variance below 1 Hz on ag2), which the double integration amplifies by (2 pi f)^-2 into a
+    drift that held 90-97 % of the displacement's variance (ag2, 60 s, seeds 1-3: 29-58 mm
+    RMS, 71-146 mm peak, against 9.0-9.4 mm and 29-35 mm for the untapered record); without
+    it the displacement RMS is the untapered record's within 2 % on ag2 and within 5 % on
+    every class (seeds 1-3).
 
     Parameters
     ----------
@@ -320,15 +327,21 @@ def table_motion(name: str, duration=60.0, fs=200.0, seed: int = 0, taper=0.5):
         Table acceleration [m/s^2], zero mean.
     """
     t, a = table_input(name, duration, fs, seed, taper)
-    z, v, a = integrate_acceleration(a, _rate(fs))
+    z, v, a = integrate_acceleration(a, _rate(fs), f_low=TABLE_LOW_FRACTION * _spec(name).band[0])
     return t, z, v, a
 
 
-def integrate_acceleration(acc, fs):
+#: The table displacement and velocity of a test input leave out its content below this
+#: fraction of the class's band's lower edge [-] (:func:`table_motion`; 0.22 Hz for a band
+#: from 0.89 Hz).
+TABLE_LOW_FRACTION = 0.25
+
+
+def integrate_acceleration(acc, fs, f_low=0.0):
     """Displacement and velocity of an acceleration record, integrated in the frequency domain
     over the record as one period: ``V = A / (j 2 pi f)``, ``Z = V / (j 2 pi f)``, zero at 0 Hz
-    (zero mean) and at the Nyquist bin of an even-length record (where a real signal's
-    derivative is not defined).
+    (zero mean), below ``f_low`` and at the Nyquist bin of an even-length record (where a real
+    signal's derivative is not defined).
 
     Parameters
     ----------
@@ -336,6 +349,9 @@ def integrate_acceleration(acc, fs):
         Acceleration [m/s^2] at a uniform rate.
     fs : float
         Its sample rate [Hz].
+    f_low : float
+        Frequency [Hz] below which the velocity and displacement leave the record's content
+        out (default 0: only the mean); the acceleration returned keeps it.
 
     Returns
     -------
@@ -345,10 +361,12 @@ def integrate_acceleration(acc, fs):
     a = np.asarray(acc, dtype=float)
     a = a - a.mean()
     spec = np.fft.rfft(a)
-    jw = 2j * np.pi * np.fft.rfftfreq(a.size, 1.0 / fs)
+    f = np.fft.rfftfreq(a.size, 1.0 / fs)
+    jw = 2j * np.pi * f
     jw[0] = 1.0
     v_spec = spec / jw
     v_spec[0] = 0.0
+    v_spec[f < f_low] = 0.0
     z_spec = v_spec / jw
     z_spec[0] = 0.0
     if a.size % 2 == 0:
