@@ -53,9 +53,11 @@ iso.to_csv(out / "iso5007.csv", index=False)
 print(iso.round(3).to_string(index=False))
 
 # %%
-# The suspension seat isolates the 3-3.5 Hz of ag1 (SEAT about 0.5) but strikes its buffers on
-# ag2, whose 2.1-2.6 Hz move the table by several centimetres: there its SEAT exceeds 1. An
-# engineer would stiffen its damping or lengthen its stroke for the heavier tractors.
+# The suspension seat isolates the 3-3.5 Hz of ag1 (SEAT about 0.5). On ag2, whose 2.1-2.6 Hz
+# move the table by centimetres, it uses its whole travel: on this record (seed 1) it strikes
+# its buffers 8 times and its SEAT exceeds 1 (1.70); on seeds 2-5 it strikes them at most
+# twice and its SEAT is 0.77-0.79 (benchmarks/seat.py). A seat that close to its buffers is
+# judged on several records; an engineer would stiffen its damping or lengthen its stroke.
 
 # %%
 # Reading a transmissibility plot
