@@ -827,6 +827,29 @@ def test_the_seat_bench_command(tmp_path, capsys):
     assert_one_line_error(code, err, expected_code=2, contains="needs --human")
 
 
+def test_the_seat_bench_reads_the_table_of_simulate(tmp_path, capsys):
+    # the help's own flow: the cabin floor of a run, as tractor-ride simulate writes it (its
+    # channels named without units), through the bench; the API on the same record
+    code, _, err = run(capsys, "simulate", *SHORT, "--no-figures", "--out", tmp_path / "run")
+    assert code == 0, err
+    table = tmp_path / "run" / "simulate_response.csv"
+    code, _, err = run(capsys, "seat", "--input", table, "--channel", "cabin_floor_acc_z",
+                       "--no-figures", "--out", tmp_path / "seat")
+    assert code == 0, err
+    df = pd.read_csv(table)
+    ref = tr.seat.bench(None, (df["time [s]"].to_numpy(), df["cabin_floor_acc_z"].to_numpy()),
+                        duration=60.0)
+    summary = pd.read_csv(tmp_path / "seat" / "seat_summary.csv", index_col=0)
+    assert float(summary.loc["SEAT [-]", "value"]) == pytest.approx(ref.seat_factor, rel=1e-9)
+    # a column the tool does not know still needs its unit
+    (tmp_path / "own.csv").write_text("time [s],floor\n0,0\n0.005,0.1\n")
+    code, _, err = run(capsys, "seat", "--input", tmp_path / "own.csv", "--out", tmp_path / "bad")
+    assert_one_line_error(code, err, contains="has no unit")
+    # the bench's own defaults in its help (not simulate's)
+    code, out, _ = run(capsys, "seat", "--help")
+    assert "default 200 Hz" in " ".join(out.split()) and "default 60 s" in " ".join(out.split())
+
+
 def test_simulate_with_valve_10_open(tmp_path, capsys):
     code, _, err = run(capsys, "simulate", *SHORT, "--control", "passive", "--valve10", "open",
                        "--no-figures", "--out", tmp_path / "v10")

@@ -88,6 +88,12 @@ OPTIONS = {
     "duration": ("run options", ["--duration"], dict(
         metavar="TIME", help="simulated time ('30', '30 s', '1 min'); default until the rear "
                              "axle leaves the road")),
+    "bench_duration": ("run options", ["--duration"], dict(
+        metavar="TIME", help="the table's record length ('60', '1 min'); default 60 s; a floor "
+                             "record of one's own: its own length")),
+    "bench_fs": ("run options", ["--fs"], dict(
+        metavar="RATE", help="the bench's sample rate ('200', '1 kHz'); default 200 Hz; a floor "
+                             "record sampled faster is low-passed first (anti-alias)")),
     "fs": ("run options", ["--fs"], dict(
         metavar="RATE", help="output sample rate ('500', '1 kHz'); default 500 Hz. A run's "
                              "outputs must fit the memory budget of 2 GB")),
@@ -260,7 +266,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "tyre_rear, seat, cabin.front_mount, cabin.rear_mount")
     p = add("seat", cmd_seat, "the seat bench: the seat and driver on a vibration table (ISO 5007 "
             "inputs, a sine sweep or a floor record): SEAT, transmissibility, resonance, impacts",
-            ("params", "duration", "fs") + OUT, description=(
+            ("params", "bench_duration", "bench_fs") + OUT, description=(
                 "The seat and its driver alone on a vibration table (docs/model.md section 17): "
                 "SEAT, the seat's weighted acceleration against a limit (78/764/EEC: 1.25 "
                 "m/s^2), the transmissibility, its resonance and the end-stop impacts. "

@@ -23,7 +23,10 @@ def _table_arg(args):
             raise UsageError(f"--input {spec!r}: write sweep:F0:F1:AMPLITUDE ('sweep:0.5:10:1')")
         return ("sweep", _value(parts[0]), _value(parts[1]), _value(parts[2]))
     if Path(spec).is_file():
-        t, channels = load_record(spec)
+        from ..model.channels import UNITS
+
+        # a table of tractor-ride simulate names its channels without their units
+        t, channels = load_record(spec, known_units=UNITS)
         name = args.channel or (next(iter(channels)) if len(channels) == 1 else None)
         if name is None or name not in channels:
             raise ParameterError(f"--input {spec}: give --channel, one of {', '.join(channels)}")

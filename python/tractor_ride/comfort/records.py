@@ -149,7 +149,7 @@ def _unit_factor(unit: str, where: str) -> tuple[str, float]:
                       "rad/s^2, m, N, s")
 
 
-def load_record(path, *, with_units: bool = False):
+def load_record(path, *, with_units: bool = False, known_units=None):
     """Read a measured record CSV to SI arrays.
 
     The file may start with ``#`` comment lines; then a header whose first column is time and
@@ -162,6 +162,10 @@ def load_record(path, *, with_units: bool = False):
         CSV file.
     with_units : bool
         Also return a dict of channel -> SI unit.
+    known_units : mapping of str to str, optional
+        The unit of a column whose header names none, by its name (the channels of
+        ``tractor-ride simulate``'s table, which carry their units in the docs): a column
+        without a unit and not in it is refused.
 
     Returns
     -------
@@ -191,8 +195,10 @@ def load_record(path, *, with_units: bool = False):
     for j, col in enumerate(header):
         col = col.strip()
         if not (col.endswith("]") and "[" in col):
-            raise RecordError(f"{p}, line {hline}, column {j + 1}: header {col!r} has no unit; "
-                              "expected 'name [unit]'")
+            if known_units is None or col not in known_units:
+                raise RecordError(f"{p}, line {hline}, column {j + 1}: header {col!r} has no "
+                                  "unit; expected 'name [unit]'")
+            col = f"{col} [{known_units[col]}]"
         name, unit = col[:-1].split("[", 1)
         name = name.strip()
         if not name or name in names:
