@@ -336,3 +336,17 @@ def test_agrees_with_phonometry(run):
                                 (e.stress / 1e6, ref.compression_dose), (e.r, ref.risk),
                                 (e.probability, ref.probability)):
             assert ours == pytest.approx(reference, rel=1e-9), name
+
+
+def test_a_rate_and_a_daily_duration_may_be_given_with_their_units():
+    # the README: "text with a unit is accepted wherever a number is"; the same numbers as SI
+    # floats, and a wrong dimension refused with the unit's name
+    fs = 500.0
+    t = np.arange(0.0, 10.0, 1 / fs)
+    acc = 2.0 * np.sin(2 * np.pi * 4.0 * t)
+    ref = tr.comfort.shock_exposure(acc, fs, daily_duration=4 * 3600.0).metrics
+    assert tr.comfort.shock_exposure(acc, "0.5 kHz", daily_duration="4 h").metrics == ref
+    with pytest.raises(ParameterError, match="not a unit of time"):
+        tr.comfort.shock_exposure(acc, fs, daily_duration="4 m")
+    with pytest.raises(ParameterError, match="expected a number"):
+        tr.comfort.shock_exposure(acc, None)

@@ -183,9 +183,9 @@ def spectral_metrics(psd: Mapping[str, np.ndarray], grid: FrequencyGrid, *,
 def _spatial(psd, rms, wrms, daily_duration) -> dict:
     """The roll, lateral and three-axis metrics of a spatial model (as
     :func:`tractor_ride.response.spatial_metrics` and :func:`tractor_ride.comfort.seat_exposure`)."""
-    t_day = float(daily_duration)
-    if not (math.isfinite(t_day) and t_day > 0):
-        raise ParameterError(f"daily_duration = {daily_duration!r} [s]: must be finite and > 0")
+    from ..comfort._signal import _check_positive
+
+    t_day = _check_positive(daily_duration, "daily_duration", "s")
     out = {f"{c}_rms": rms(c) for c in SPATIAL_RMS_CHANNELS if c in psd}
     ref = max([*out.values(), rms("seat_acc_z")])
     out = {k: (0.0 if is_motionless(v, ref) else v) for k, v in out.items()}
