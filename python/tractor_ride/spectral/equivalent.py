@@ -363,7 +363,7 @@ def equivalent_linearisation(built, spec: RoadSpectrum, *, tol: float = 1e-4,
     ------
     ModelError
         If the iteration does not converge (its last change given), or for a set-up it does
-        not treat (the spatial model with valve 9 open or cross-connected).
+        not treat (the spatial model's cross-connected circuits).
 
     Notes
     -----
