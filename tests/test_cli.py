@@ -346,6 +346,18 @@ def test_report_with_sweep(capsys, tmp_path):
     assert "Sweep sweep" in text
 
 
+def test_report_of_a_held_command_compares_it_with_the_open_valves(capsys, tmp_path):
+    # the passive law at command 0 against the valves held open: two runs, not one run with
+    # itself (both were keyed "passive")
+    code, _, err = run(capsys, "report", *SHORT, "--control", "passive", "--control-command",
+                       "0", "--out", tmp_path / "r")
+    assert code == 0, err
+    inputs = tomllib.loads((tmp_path / "r" / "report_manifest.toml").read_text())["manifest"]["inputs"]
+    held = inputs["controlled"]
+    assert set(held) == {"passive", "passive, command 0"}
+    assert held["passive"]["gains"]["command"] == 1.0 and held["passive, command 0"]["gains"]["command"] == 0.0
+
+
 def test_demo_prints_table_and_report_path(capsys, tmp_path, monkeypatch):
     # the demo's own settings (2 m/s, synthetic-100m, all four cases), shortened for the test
     code, out, err = run(capsys, "demo", "--duration", "3", "--fs", "200", "--out", tmp_path)

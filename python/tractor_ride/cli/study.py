@@ -373,11 +373,15 @@ def _report(args, out: Path, stem: str, title: str, spatial_run: bool = False):
         tr.control.Control(tr.control.Skyhook("16 kN s/m"), rate="200 Hz") if spatial_run else None)
     controlled = None
     if law is not None:
-        run = dict(case="IV", valve9=valve9, duration=kw["duration"], fs=kw["fs"])
+        # on the report's model: a spatial report's controlled pair is spatial too
+        run = dict(case="IV", valve9=valve9, duration=kw["duration"], fs=kw["fs"], model=model)
         # the same valves (5, 7, and 9 and 10 where given) held open: only the law differs
         passive = dataclasses.replace(law, law=tr.control.Passive(1.0))
+        name = law.law.name
+        if isinstance(law.law, tr.control.Passive):  # a held command: not the reference's name
+            name = f"passive, command {float(law.law.command):g}"
         controlled = {"passive": tr.simulate(params, kw["road"], kw["speed"], control=passive, **run),
-                      law.law.name: tr.simulate(params, kw["road"], kw["speed"], control=law, **run)}
+                      name: tr.simulate(params, kw["road"], kw["speed"], control=law, **run)}
     inputs = {**_cases_inputs(cases, kw["road"]), "daily_exposure": daily,
               "sweeps": {n: {"path": str(Path(s).resolve()), "sha256": file_sha256(s)}
                          for n, s in zip(sweeps, getattr(args, "sweep", None) or ())},

@@ -134,14 +134,17 @@ def control_section(rep, runs) -> None:
         t = res.time
         axes[0].plot(t, res["strut_deflection"] * 1e3, lw=0.8, label=name)
         rec = res.control
-        if rec is not None and "valve5" in rec.commands:
-            axes[1].step(rec.time, rec.commands["valve5"], where="post", lw=0.6, label=name)
+        # the planar strut's valve 5, or the spatial model's left cylinder's
+        key = next((k for k in ("valve5", "valve5_left") if rec is not None and k in rec.commands), None)
+        if key is not None:
+            axes[1].step(rec.time, rec.commands[key], where="post", lw=0.6, label=name)
     axes[0].set_ylabel("strut compression [mm]")
     axes[1].set_ylabel("valve 5 command [-]")
     axes[1].set_xlabel("time [s]")
     for ax in axes:
         ax.set_xlim(0, min(10.0, float(t[-1])))
-        ax.legend(fontsize=7)
+        if ax.get_legend_handles_labels()[0]:  # (valves held in one piece record no commands)
+            ax.legend(fontsize=7)
     fig.tight_layout()
     rep.figure(fig, "Strut travel and the valve commands (the first 10 s)")
 
