@@ -117,6 +117,19 @@ def test_a_controller_whose_commands_leave_their_limits_warns():
             lambda t, s: [float(t > 4.0), 0.0], rate=200.0), **RUN)
 
 
+def test_a_delay_beyond_the_run_holds_the_valves_and_runs():
+    # a dead time of 1e8 s (and a sensor delay of 1e12 periods) asked the core for a queue of
+    # 5e10 commands and aborted the interpreter; a command delayed beyond the run never
+    # arrives, so the valves stay at their initial command: the run is the open valves'
+    slow = control.Valve(dead_time="1e8 s")
+    ref = tr.simulate(None, ROAD, 2.0, control=control.Control(control.Passive(1.0)), **RUN).comfort()
+    for ctl in (control.Control(control.Skyhook("16 kN s/m"), valve5=slow, valve7=slow),
+                control.Control(control.Skyhook("16 kN s/m"), sensors=control.Sensors(delay=10**12))):
+        res = tr.simulate(None, ROAD, 2.0, control=ctl, **RUN)
+        assert np.all(res.control.positions["valve5"] == 1.0)
+        assert _rel(res.comfort(), ref) < 1e-4
+
+
 def test_a_dead_time_delays_the_valves_by_whole_periods():
     seen = []
 

@@ -374,7 +374,8 @@ def _simulate_controlled(core, ctl, lev, a, extra, options, solver, duration, se
         return core.simulate_controlled(
             a["dt"], a["front"], a["rear"], options, solver.method, ctl.core_spec(p_a0), law.name,
             law.gains(), sensor_cutoff=float("inf") if s.cutoff is None else s.cutoff,
-            sensor_delay=int(s.delay), noise=noise, **kw)
+            # (a delay beyond the run's updates never delivers a reading: no longer a line)
+            sensor_delay=min(int(s.delay), n_updates), noise=noise, **kw)
     step = getattr(law, "step", None)
     if step is not None:
         reset = getattr(law, "reset", None)

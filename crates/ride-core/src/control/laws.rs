@@ -49,15 +49,22 @@ pub enum Law {
     Add,
 }
 
-/// Velocities below this [m/s] count as zero in the ratio of a continuous law (the demand is
-/// then c_max if realised, and the product decides whether it is).
-const V_SMALL: f64 = 1e-9;
-
 /// The demanded damping coefficient [N s/m] of `law` at the signals `s`, within
 /// [`c_min`, `c_max`]; None for [`Law::Passive`] (no demand: a fixed command).
 pub fn damping_demand(law: &Law, s: &Signals, c_min: f64, c_max: f64) -> Option<f64> {
     let limit = |c: f64| if c.is_nan() { c_min } else { c.clamp(c_min, c_max) };
-    let ratio = |num: f64| if s.v_rel.abs() > V_SMALL { num / s.v_rel } else { c_max };
+    // the damping num / v_rel that gives the demanded force num at the rate v_rel (of the same
+    // sign where realised), found without dividing by a rate near zero: c_max where a damper
+    // cannot give the force at that rate, 0 where no force is demanded (a gain of 0: the
+    // valves open, whatever round-off the signals carry at rest)
+    let ratio = |num: f64| {
+        let (f, v) = (num.abs(), s.v_rel.abs());
+        if f >= c_max * v {
+            if f > 0.0 { c_max } else { 0.0 }
+        } else {
+            f / v
+        }
+    };
     match *law {
         Law::Passive { .. } => None,
         Law::Skyhook { c_sky, on_off } => Some(if s.v_body * s.v_rel > 0.0 {
@@ -171,6 +178,25 @@ mod tests {
             let h0 = damping_demand(&Law::Hybrid { c_h: 2500.0, alpha: 0.0, on_off: false }, &s, C.0, C.1).unwrap();
             assert!((h1 - sky).abs() < 1e-9 && (h0 - gnd).abs() < 1e-9, "{s:?}");
         }
+    }
+
+    #[test]
+    fn a_demand_at_a_rate_near_zero_is_the_force_over_the_rate() {
+        // reference: the demand's definition, gain v_body / v_rel within [c_min, c_max]: at a
+        // rate of round-off a gain of 0 demands nothing (the valves open) and any other gain
+        // more than a damper gives (c_max); no division by the rate
+        let (c_min, c_max) = (1e3, 1e5);
+        let rest = Signals { v_body: 1e-17, v_axle: 0.0, v_rel: 1e-17, a_body: 0.0 };
+        let zero = Law::Skyhook { c_sky: 0.0, on_off: false };
+        assert_eq!(damping_demand(&zero, &rest, c_min, c_max), Some(c_min));
+        let sky = Law::Skyhook { c_sky: 4e3, on_off: false };
+        let slow = Signals { v_body: 0.1, v_axle: 0.1, v_rel: 1e-12, a_body: 0.0 };
+        assert_eq!(damping_demand(&sky, &slow, c_min, c_max), Some(c_max));
+        let s = Signals { v_body: 0.1, v_axle: 0.05, v_rel: 0.05, a_body: 0.0 };
+        assert_eq!(damping_demand(&sky, &s, c_min, c_max), Some(4e3 * 0.1 / 0.05));
+        let gnd = Law::Groundhook { c_gnd: 0.0, on_off: false };
+        let g = Signals { v_body: 0.0, v_axle: -1e-17, v_rel: 1e-17, a_body: 0.0 };
+        assert_eq!(damping_demand(&gnd, &g, c_min, c_max), Some(c_min));
     }
 
     #[test]

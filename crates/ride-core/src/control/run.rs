@@ -124,11 +124,14 @@ where
     let init10 = if spec.open10 { 1.0 } else { 0.0 };
     let start = |i: usize| if i % per == npv { init10 } else { init };
     let mut pos: Vec<f64> = (0..nv).map(start).collect();
+    // a command delayed beyond the run's last update never arrives: the line need not be
+    // longer (a dead time of 1e8 s would otherwise ask for a queue of 5e10 commands)
+    let n_updates = (o.duration / h).ceil().min(1e9) as usize + 2;
     let mut lines: Vec<DeadTime> = match &valves {
         Some(v) => (0..nv)
             .map(|i| {
                 let delay = if i % per < npv { v[i % per].dead_time } else { spec.valve10.map_or(0.0, |c| c.switch_time) };
-                DeadTime::new(DeadTime::periods(delay, h), start(i))
+                DeadTime::new(DeadTime::periods(delay, h).min(n_updates), start(i))
             })
             .collect(),
         None => Vec::new(),
