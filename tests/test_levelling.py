@@ -144,6 +144,25 @@ def test_an_unlevelled_start_is_levelled_with_the_oil_it_lacks(flow, missing):
     assert np.all(rec.pump["strut"][rec.time > 10.0] == 0.0)  # and the pump has stopped
 
 
+def test_a_levelling_loop_that_hunts_warns():
+    # rule "levelling hunts": 10 L/min after a 3-kN load on class A cycles the strut about its
+    # level (the pump on at 69 % of the updates, 51 reversals, strut deflection RMS 9.7 mm);
+    # the default 1 L/min levels the same load in 7 % of them without a reversal (2.0 mm)
+    import warnings
+
+    road = tr.road.iso8608("A", length=100.0, seed=1)
+    with pytest.warns(tr.PlausibilityWarning, match="the loop hunts") as got:
+        fast = tr.simulate(None, road, 2.0, duration=30.0, levelling=control.Levelling("10 L/min"),
+                           events=[LOAD])
+    q = fast.control.pump["strut"]
+    sign = np.sign(q[q != 0])
+    assert f"reversed {int(np.count_nonzero(sign[1:] != sign[:-1]))} times" in str(got[0].message)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tr.PlausibilityWarning)
+        slow = tr.simulate(None, road, 2.0, duration=30.0, levelling=control.Levelling(), events=[LOAD])
+    assert np.std(fast["strut_deflection"]) > 3 * np.std(slow["strut_deflection"])
+
+
 def test_a_lift_beyond_the_linkages_reach_warns():
     # rule "lift stroke": 300 mm stretch the rod to 42 times its static force (the links do
     # not rise that far); 150 mm end 4 % above it (with a peak of twice it while lifting)

@@ -24,7 +24,8 @@ from dataclasses import dataclass
 from .errors import PlausibilityWarning
 from .units import DIMENSIONS, SI_UNIT
 
-__all__ = ["Rule", "RULES", "TYRE_LOAD_FACTOR", "LIFT_FORCE_FACTOR", "ROAD_SLOPE_MAX", "ROAD_GD_MAX",
+__all__ = ["Rule", "RULES", "TYRE_LOAD_FACTOR", "LIFT_FORCE_FACTOR", "LEVELLING_DUTY",
+           "LEVELLING_REVERSALS", "ROAD_SLOPE_MAX", "ROAD_GD_MAX",
            "NO_MOTION_RATIO", "warn", "lowest_rate", "probable_units", "unit_hint",
            "is_motionless", "rules_table"]
 
@@ -34,6 +35,12 @@ TYRE_LOAD_FACTOR = 4.0
 #: Peak lift-rod force over its static force, in a run with a lift, above which it warns [-]
 #: (:data:`RULES`).
 LIFT_FORCE_FACTOR = 4.0
+#: Share of a run's updates at which a levelling pump runs, above which (with
+#: :data:`LEVELLING_REVERSALS` reversals or more) the loop is taken to hunt [-] (:data:`RULES`).
+LEVELLING_DUTY = 1.0 / 3.0
+#: Reversals of a levelling pump's direction (in to out or out to in) from which, with
+#: :data:`LEVELLING_DUTY`, the loop is taken to hunt [-].
+LEVELLING_REVERSALS = 3
 #: Steepest rise over run of a road profile over 0.1 m (the order of a tyre's contact length;
 #: tr.road.checks.steepest_slope) a run takes [-]: a step or cleat sampled finely is a rise over
 #: that length to a tyre, a profile in mm read as metres has slopes of order 10-100 there.
@@ -140,6 +147,17 @@ RULES: tuple[Rule, ...] = (
          "a stroke beyond what the linkage can reach stretches the rod's spring instead of "
          "raising the links (CF700: 150 mm raise the rod force to 1.04 times, 300 mm to 42 "
          "times, 268 kN)", "tr.simulate (the runs that record lift_rod_force)"),
+    Rule("levelling hunts", "a run's levelling pump (tr.control.Levelling): the share of the "
+                            "updates it runs at and the reversals of its direction",
+         f"runs at most {LEVELLING_DUTY:.2g} of the run, or reverses fewer than "
+         f"{LEVELLING_REVERSALS} times", "warn",
+         "a levelling circuit answers loads, not the road: one that runs most of the time and "
+         "keeps reversing cycles the strut about its level or pumps with the road, and the ride "
+         "it gives is the pump's (CF700, class D at 2 m/s, 45 s: 10 L/min runs 74 % of the "
+         "updates with 91 reversals and raises the strut deflection RMS to 10.0 mm, against "
+         "4.4 mm at the default 1 L/min (13 %, 15 reversals) and 4.3 mm without levelling; a "
+         "3-kN load on class A is levelled at 1 L/min in 7 % of the updates without a reversal)",
+         "tr.simulate, tr.simulate_many (runs with levelling)"),
     Rule("controller commands", "the commands a controller of one's own returns (tr.control.Control "
                                 "with a callable or an object with step())",
          "0 <= command <= 1 (0 the valve at its smallest area, 1 fully open)", "warn",

@@ -16,7 +16,7 @@ valves and sensors (:mod:`~tractor_ride.control.loop`): :class:`Valve`, :class:`
 :class:`Control`; what the controller did: :class:`ControlRecord`. Level control and load
 changes (:mod:`~tractor_ride.control.levelling`): :class:`Levelling`, :class:`Lift`::
 
-    res = tr.simulate(None, road, 2.0, levelling=tr.control.Levelling("10 L/min"),
+    res = tr.simulate(None, road, 2.0, levelling=tr.control.Levelling("1 L/min"),
                       events=[tr.control.Lift(at="5 s", stroke="50 mm")])
     res.control.pump["strut"]              # the pump's flow per update
 """

@@ -171,3 +171,34 @@ def check_commands(outside, stacklevel: int = 4) -> None:
              f"command is the valve's opening, 0 at its smallest area to 1 fully open, not a "
              f"damping [N s/m], a current or an area; the run is that of the clipped commands",
              stacklevel)
+
+
+def check_levelling(pump, stacklevel: int = 4) -> None:
+    """Warn when a run's levelling pump runs more than
+    :data:`~tractor_ride.plausibility.LEVELLING_DUTY` of its updates and reverses its direction
+    :data:`~tractor_ride.plausibility.LEVELLING_REVERSALS` times or more in a circuit (rule
+    "levelling hunts").
+
+    Parameters
+    ----------
+    pump : mapping of str to numpy.ndarray
+        The pump's flow per update and circuit [m^3/s] (``ControlRecord.pump``); empty: nothing
+        to judge.
+    stacklevel : int
+        Of the warning.
+    """
+    from ..plausibility import LEVELLING_DUTY, LEVELLING_REVERSALS
+
+    for circuit, q in pump.items():
+        q = np.asarray(q, dtype=float)
+        if q.size == 0:
+            continue
+        sign = np.sign(q[q != 0.0])
+        reversals = int(np.count_nonzero(sign[1:] != sign[:-1]))
+        duty = float(np.count_nonzero(q)) / q.size
+        if duty > LEVELLING_DUTY and reversals >= LEVELLING_REVERSALS:
+            warn(f"the levelling pump ({circuit}) ran at {duty:.0%} of the updates and reversed "
+                 f"{reversals} times: the loop hunts about the level or pumps with the road, and "
+                 f"the ride is the pump's; lower the flow, widen the dead band or lower the "
+                 f"level sensor's cut-off", stacklevel)
+            return

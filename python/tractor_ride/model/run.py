@@ -20,7 +20,7 @@ from ..road.tracks import named_road
 from ..road.wheels import LEAD_IN, LEAD_OUT, MAX_INPUT_STEP
 from .assembly import Assembled, _initial_state, build
 from .channels import UNITS, _channels_for, _columns, _selection
-from .checks import check_commands, check_inputs, check_lift, check_loads
+from .checks import check_commands, check_inputs, check_levelling, check_lift, check_loads
 from .configuration import _model_kind, _params, case_name, delay_base, switches_for, valve9_area
 from .options import SolverOptions, _check_solver
 
@@ -280,6 +280,8 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     if events:
         check_lift(res.channels, stacklevel=4)
     check_commands(raw.get("control_outside"), stacklevel=4)
+    if lev is not None and res.control is not None:
+        check_levelling(res.control.pump, stacklevel=4)
     return res
 
 
