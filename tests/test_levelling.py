@@ -144,6 +144,17 @@ def test_an_unlevelled_start_is_levelled_with_the_oil_it_lacks(flow, missing):
     assert np.all(rec.pump["strut"][rec.time > 10.0] == 0.0)  # and the pump has stopped
 
 
+def test_a_relief_below_the_rest_pressure_is_refused_and_the_rate_recorded_is_the_loops():
+    # a relief at or below accumulator A's 11.7 MPa at rest: the pump could never deliver (the
+    # strut stayed 12 mm down after a 3-kN load, without a word)
+    with pytest.raises(ParameterError, match="at or below accumulator A's pressure at rest"):
+        tr.simulate(None, FLAT, 2.0, levelling=control.Levelling(relief="5 MPa"), **RUN)
+    # with a controller the pump updates at the controller's rate, and meta says so
+    res = tr.simulate(None, FLAT, 2.0, case="IV", duration=3.0, levelling=control.Levelling(),
+                      control=control.Control(control.Passive(1.0), rate="1 Hz"))
+    assert res.meta["levelling"]["rate"] == 1.0 and np.all(np.diff(res.control.time) == 1.0)
+
+
 def test_a_levelling_loop_that_hunts_warns():
     # rule "levelling hunts": 10 L/min after a 3-kN load on class A cycles the strut about its
     # level (the pump on at 69 % of the updates, 51 reversals, strut deflection RMS 9.7 mm);

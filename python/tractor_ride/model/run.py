@@ -247,6 +247,8 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     dur = float(duration) if duration is not None else inputs.duration
     ctl = _check_control(control, sw, initial_state)
     lev = _check_levelling(levelling, sw, initial_state)
+    if lev is not None:
+        _check_relief(lev, built.equilibrium())
     core = _with_events(built.core, events, sw, dur)
     y0 = _initial_state(built, initial_state)
     a = _road_arrays(inputs, kind)
@@ -267,7 +269,8 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
         res.meta["events"] = [{type(e).__name__: vars(e).copy()}
                               for e in ([events] if hasattr(events, "at") else events)]
     if lev is not None:
-        res.meta["levelling"] = vars(lev).copy()
+        # the rate the pump updated at: with a controller, the controller's
+        res.meta["levelling"] = {**vars(lev), "rate": float(ctl.rate if ctl is not None else lev.rate)}
     if ctl is not None or lev is not None:
         from ..control import ControlRecord
 
@@ -303,6 +306,17 @@ def _check_control(control, sw, initial_state):
     if not sw.get("orifice_losses", True):
         raise ModelError("control: the valves are orifices; the run has the orifice losses off")
     return ctl
+
+
+def _check_relief(lev, equilibrium):
+    """Refuse a levelling circuit whose relief pressure is at or below accumulator A's pressure
+    at rest (of either cylinder): its pump could never deliver oil."""
+    rest = max((v for k, v in equilibrium.items() if k.endswith("accumulator_a_pressure")), default=None)
+    if rest is not None and lev.relief <= rest:
+        raise ParameterError(
+            f"levelling: relief = {lev.relief / 1e6:.4g} MPa is at or below accumulator A's "
+            f"pressure at rest, {rest / 1e6:.4g} MPa: the pump could never deliver oil, and the "
+            f"strut would not be levelled; give a relief above it (default 18 MPa)")
 
 
 def _check_levelling(levelling, sw, initial_state):
