@@ -259,3 +259,11 @@ def test_a_controlled_valve_9_takes_the_place_of_the_parameters_one():
     assert np.all(rec.commands["valve9_left"] == 0.5) and np.all(rec.commands["valve9_right"] == 0.5)
     with pytest.raises(tr.SolverError, match="valves 5, 7 and 9"):
         tr.simulate(None, ROAD, 2.0, duration=3.0, control=control.Control(lambda t, s: [0.5, 0.5], valve9=v9))
+    # the record names the controller's valve 9 (it said closed, area 0), and a run given both
+    # valves 9 is refused (the run's keyword was ignored)
+    held = tr.simulate(None, ROAD, 2.0, duration=3.0, control=control.Control(
+        control.Skyhook(), valve9=v9, initial=0.5))
+    assert held.meta["valve9"] == "controlled" and held.meta["valve9_area"] == pytest.approx(v9.area(0.5))
+    with pytest.raises(ModelError, match="not both"):
+        tr.simulate(None, ROAD, 2.0, duration=3.0, valve9="open",
+                    control=control.Control(control.Skyhook(), valve9=v9))

@@ -202,7 +202,9 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
         A levelling circuit that pumps oil into or out of chamber 1 to keep the strut at its
         level (needs the front suspension; ``res.control.pump`` records its flow). The run
         starts at the levelled rest, or unlevelled with ``initial_state`` (oil missing from
-        the levelled fill: ``{"accumulator_a_volume": dV}``, the gas dV [m^3] larger).
+        the levelled fill: ``{"accumulator_a_volume": dV}``, the gas dV [m^3] larger; the
+        spatial model's ``left_accumulator_a_volume`` and ``right_accumulator_a_volume``,
+        each cylinder at half scale).
     events : sequence of tractor_ride.control.Lift or FrontLoad, optional
         Changes during the run: the implement lifted (or lowered) on the hitch
         (:class:`~tractor_ride.control.Lift`, needs the implement: cases III and IV) and a load
@@ -246,6 +248,9 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     inputs = _road_inputs(road, built.speed, built.params, duration, kind)
     dur = float(duration) if duration is not None else inputs.duration
     ctl = _check_control(control, sw, initial_state)
+    if ctl is not None and ctl.valve9 is not None and valve9 is not None:
+        raise ModelError(f"valve9 = {valve9!r} and control=Control(valve9=...): valve 9 is either "
+                         f"the run's (valve9=) or the controller's (Control.valve9), not both")
     lev = _check_levelling(levelling, sw, initial_state)
     if lev is not None:
         _check_relief(lev, built.equilibrium())
@@ -276,6 +281,10 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
 
         if ctl is not None:
             res.meta["control"] = ctl.describe()
+            if ctl.valve9 is not None:
+                # the controller's valve 9 takes the parameters' place: at its initial area
+                res.meta["valve9"] = "controlled"
+                res.meta["valve9_area"] = float(ctl.valve9.area(ctl.initial))
         record = None if "control_time" not in raw else ControlRecord.from_core(
             raw, 1 if kind == "planar" else 2, None if ctl is None else ctl.valve_names())
         res = Response(time=res.time, channels=res.channels, states=res.states, meta=res.meta, control=record)
