@@ -130,6 +130,32 @@ def test_a_delay_beyond_the_run_holds_the_valves_and_runs():
         assert _rel(res.comfort(), ref) < 1e-4
 
 
+def test_the_mistakes_of_a_new_user_get_a_clear_word():
+    # each found by a review as a plausible result or an unclear message
+    import warnings
+
+    road = tr.road.iso8608("D", length=30.0, seed=3)
+    with pytest.raises(ParameterError, match="a class; give an instance"):
+        tr.simulate(None, road, 2.0, duration=3.0, control=control.Skyhook)
+    with pytest.raises(ModelError, match="a class; give an instance"):
+        tr.simulate(None, road, 2.0, duration=3.0, events=control.Lift)
+    with pytest.raises(tr.SolverError, match="returned None"):
+        tr.simulate(None, road, 2.0, duration=3.0, control=lambda t, s: None)
+    with pytest.raises(ModelError, match="no equivalent linearisation"):
+        tr.ride_spectrum(None, "D", 2.0, control=control.Skyhook(4000.0))
+    # a dead time under half a period is applied as none (0.9 ms at 500 Hz gave the run without
+    # it, silently); at 1 ms it is one period and does not warn
+    with pytest.warns(tr.PlausibilityWarning, match="applied in whole periods"):
+        v = control.Valve(dead_time="0.9 ms")
+        tr.simulate(None, road, 2.0, duration=3.0,
+                    control=control.Control(control.Skyhook(4000.0), valve5=v, valve7=v, rate=500.0))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tr.PlausibilityWarning)
+        v = control.Valve(dead_time="1 ms")
+        tr.simulate(None, road, 2.0, duration=3.0,
+                    control=control.Control(control.Skyhook(4000.0), valve5=v, valve7=v, rate=500.0))
+
+
 def test_a_dead_time_delays_the_valves_by_whole_periods():
     seen = []
 

@@ -188,3 +188,12 @@ def test_a_lift_beyond_the_linkages_reach_warns():
         r = tr.simulate(None, flat, 2.0, case="IV", duration=12.0,
                         events=[control.Lift(at=5.0, stroke="150 mm", duration=2.0)])
     assert r["lift_rod_force"][-1] < 1.1 * r["lift_rod_force"][0]
+    # a step of 50 mm (duration 0) peaks at 40 times from its speed, not its stroke: the
+    # message says so (it advised a shorter stroke); over 0.5 s the same stroke does not warn
+    with pytest.warns(tr.PlausibilityWarning, match="the lift is fast"):
+        tr.simulate(None, flat, 2.0, case="IV", duration=12.0,
+                    events=[control.Lift(at=5.0, stroke="50 mm", duration=0.0)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tr.PlausibilityWarning)
+        tr.simulate(None, flat, 2.0, case="IV", duration=12.0,
+                    events=[control.Lift(at=5.0, stroke="50 mm", duration=0.5)])

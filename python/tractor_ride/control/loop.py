@@ -212,6 +212,9 @@ class Control:
 
     def __post_init__(self):
         law = self.law
+        if isinstance(law, type):
+            raise ParameterError(f"law = {law.__name__}: a class; give an instance "
+                                 f"({law.__name__}(...))")
         if not (isinstance(law, Law) or callable(law) or callable(getattr(law, "step", None))):
             raise ParameterError(f"law = {law!r}: a tr.control law, a callable f(t, signals) or an "
                                  f"object with reset() and step(t, signals)")

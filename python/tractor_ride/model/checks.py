@@ -125,7 +125,7 @@ def check_loads(channels, equilibrium, stacklevel: int = 4) -> None:
              f"where the linear tyre law no longer holds (is the road's unit right?)", stacklevel)
 
 
-def check_lift(channels, stacklevel: int = 4) -> None:
+def check_lift(channels, stacklevel: int = 4, duration=None) -> None:
     """Warn when a run's lift-rod force peaks above
     :data:`~tractor_ride.plausibility.LIFT_FORCE_FACTOR` times its force at the start, the rod's
     static force (rule "lift stroke"; for runs with a :class:`~tractor_ride.control.Lift`).
@@ -136,6 +136,10 @@ def check_lift(channels, stacklevel: int = 4) -> None:
         The run's channels [N]; ``lift_rod_force`` is judged where it was recorded.
     stacklevel : int
         Of the warning.
+    duration : float, optional
+        The lift's duration [s]: under 0.5 s the message names its speed too (a step jerks the
+        rod's spring: 50 mm at once peak at 40 times the static force, over 0.1 s at 6.9
+        times, over 0.5 s below 4).
     """
     from ..plausibility import LIFT_FORCE_FACTOR
 
@@ -144,10 +148,14 @@ def check_lift(channels, stacklevel: int = 4) -> None:
         return
     ratio = float(np.max(np.abs(force))) / abs(float(force[0]))
     if ratio > LIFT_FORCE_FACTOR:
+        fast = duration is not None and float(duration) < 0.5
+        why = (f"the lift is fast (over {float(duration):g} s: a step jerks the rod's spring) or "
+               f"its stroke goes beyond what the linkage can reach (give a longer duration, or a "
+               f"shorter stroke)" if fast else
+               "the lift's stroke goes beyond what the linkage can reach, and the rod's spring is "
+               "stretched instead of the links raised (give a shorter stroke)")
         warn(f"lift_rod_force peaks at {ratio:.3g} times its static {abs(float(force[0])):.4g} N, "
-             f"beyond {LIFT_FORCE_FACTOR:g} times: the lift's stroke goes beyond what the linkage "
-             f"can reach, and the rod's spring is stretched instead of the links raised (give a "
-             f"shorter stroke)", stacklevel)
+             f"beyond {LIFT_FORCE_FACTOR:g} times: {why}", stacklevel)
 
 
 def check_commands(outside, stacklevel: int = 4) -> None:
@@ -201,4 +209,31 @@ def check_levelling(pump, stacklevel: int = 4) -> None:
                  f"{reversals} times: the loop hunts about the level or pumps with the road, and "
                  f"the ride is the pump's; lower the flow, widen the dead band or lower the "
                  f"level sensor's cut-off", stacklevel)
+            return
+
+
+def check_dead_times(control, stacklevel: int = 4) -> None:
+    """Warn when a valve's dead time (or valve 10's switching time) of a
+    :class:`~tractor_ride.control.Control` is above 0 but below half its control period: the
+    loop applies dead times in whole periods (rounded), so it is applied as none.
+
+    Parameters
+    ----------
+    control : tractor_ride.control.Control
+        The run's control.
+    stacklevel : int
+        Of the warning.
+    """
+    period = 1.0 / float(control.rate)
+    delays = [(f"{n}.dead_time", getattr(control, n).dead_time)
+              for n in ("valve5", "valve7", "valve9") if getattr(control, n, None) is not None]
+    if control.valve10 is not None:
+        delays.append(("valve10.switch_time", control.valve10.switch_time))
+    for name, d in delays:
+        # (rounded half away from zero, as the core's DeadTime::periods)
+        if 0.0 < float(d) and math.floor(float(d) / period + 0.5) == 0:
+            warn(f"{name} = {float(d) * 1e3:.4g} ms is below half the control period "
+                 f"({period * 1e3:.4g} ms at {float(control.rate):g} Hz): dead times are applied "
+                 f"in whole periods, so this one is none; raise the rate or the dead time",
+                 stacklevel)
             return

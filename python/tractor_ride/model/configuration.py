@@ -114,6 +114,10 @@ def switches_for(case: str | None = "IV", *, model: str = "planar", **overrides:
         if k not in sw:
             extra = (f" ({', '.join(SPATIAL_SWITCHES)} need model='spatial')"
                      if k in SPATIAL_SWITCHES else "")
+            if k in ("control", "levelling", "events"):
+                extra = (f" ({k} is a keyword of tr.simulate and the time-domain studies: a "
+                         f"controlled or levelled strut has no equivalent linearisation, so the "
+                         f"frequency domain does not take it)")
             raise ModelError(f"unknown switch {k!r}; allowed {', '.join(sw)}{extra}")
         v = scalar(v)
         if not isinstance(v, bool):

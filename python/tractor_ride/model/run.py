@@ -20,7 +20,8 @@ from ..road.tracks import named_road
 from ..road.wheels import LEAD_IN, LEAD_OUT, MAX_INPUT_STEP
 from .assembly import Assembled, _initial_state, build
 from .channels import UNITS, _channels_for, _columns, _selection
-from .checks import check_commands, check_inputs, check_levelling, check_lift, check_loads
+from .checks import (check_commands, check_dead_times, check_inputs, check_levelling, check_lift,
+                     check_loads)
 from .configuration import _model_kind, _params, case_name, delay_base, switches_for, valve9_area
 from .options import SolverOptions, _check_solver
 
@@ -248,6 +249,8 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
     inputs = _road_inputs(road, built.speed, built.params, duration, kind)
     dur = float(duration) if duration is not None else inputs.duration
     ctl = _check_control(control, sw, initial_state)
+    if ctl is not None:
+        check_dead_times(ctl, stacklevel=4)
     if ctl is not None and ctl.valve9 is not None and valve9 is not None:
         raise ModelError(f"valve9 = {valve9!r} and control=Control(valve9=...): valve 9 is either "
                          f"the run's (valve9=) or the controller's (Control.valve9), not both")
@@ -290,7 +293,11 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
         res = Response(time=res.time, channels=res.channels, states=res.states, meta=res.meta, control=record)
     check_loads(res.channels, res.meta["equilibrium"], stacklevel=4)
     if events:
-        check_lift(res.channels, stacklevel=4)
+        from ..control import Lift
+
+        lifts = [e for e in ([events] if isinstance(events, Lift) else events) if isinstance(e, Lift)]
+        check_lift(res.channels, stacklevel=4,
+                   duration=min((float(e.duration) for e in lifts), default=None))
     check_commands(raw.get("control_outside"), stacklevel=4)
     if lev is not None and res.control is not None:
         check_levelling(res.control.pump, stacklevel=4)
@@ -350,6 +357,9 @@ def _with_events(core, events, sw, duration):
         return core
     from ..control import FrontLoad, Lift
 
+    if isinstance(events, type):
+        raise ModelError(f"events = {events.__name__}: a class; give an instance "
+                         f"({events.__name__}(at=..., ...))")
     events = [events] if isinstance(events, (Lift, FrontLoad)) else list(events)
     kinds = [type(e) for e in events]
     if not all(k in (Lift, FrontLoad) for k in kinds) or len(set(kinds)) < len(kinds):
@@ -409,7 +419,11 @@ def _simulate_controlled(core, ctl, lev, a, extra, options, solver, duration, se
     call = step if step is not None else law
 
     def controller(t, signals):  # (the core refuses a non-finite command)
-        return np.asarray(call(t, signals), dtype=float).ravel().tolist()
+        got = call(t, signals)
+        if got is None:
+            raise TypeError("the controller returned None: return its commands (a sequence of "
+                            "numbers in [0, 1], valves 5 and 7 of each circuit)")
+        return np.asarray(got, dtype=float).ravel().tolist()
 
     return core.simulate_controlled(a["dt"], a["front"], a["rear"], options, solver.method,
                                     ctl.core_spec(p_a0), "passive", {"command": ctl.initial},
