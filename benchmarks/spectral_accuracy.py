@@ -1,8 +1,8 @@
 """Accuracy map of the spectral ride metrics (``tr.spectral.ride_spectrum``, the equivalent
 linearisation) against long time-domain runs.
 
-For every point of the map: the spectral seat Wk RMS, chassis pitch RMS and front dynamic tyre
-load RMS against the mean over ``--seeds`` ISO 8608 roads (the project's generator,
+For every point of the map: the spectral seat Wk RMS, chassis pitch RMS, front dynamic tyre
+load RMS and strut deflection RMS (case IV) against the mean over ``--seeds`` ISO 8608 roads (the project's generator,
 ``tr.road.iso8608``, 0.05 m spacing) of ``tr.simulate`` with the default switches (LuGre seal
 friction, quadratic orifices, stops, unilateral tyres), each over ``--duration`` seconds of its
 stationary part (both axles on the road and 15 s settled; the Wk weighting applied to the whole
@@ -40,9 +40,10 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 SEAL = "lugre"  # the seal's equivalent (--seal)
-METRICS = ("seat_wk_rms", "chassis_acc_pitch_rms", "front_tyre_dynamic_load_rms")
+METRICS = ("seat_wk_rms", "chassis_acc_pitch_rms", "front_tyre_dynamic_load_rms",
+           "strut_deflection_rms")
 SHORT = {"seat_wk_rms": "seat Wk", "chassis_acc_pitch_rms": "pitch",
-         "front_tyre_dynamic_load_rms": "front tyre"}
+         "front_tyre_dynamic_load_rms": "front tyre", "strut_deflection_rms": "strut deflection"}
 
 
 def corner_params(base, name: str, value: str):
@@ -99,14 +100,18 @@ def time_domain_run(params, pt, seed: int, duration: float) -> dict:
     settle = (2.0 + wb) / v + 15.0
     length = math.ceil(v * (settle + duration) + 2.0)
     road = tr.road.iso8608(pt["cls"], length=length, dx=0.05, seed=seed)
-    chans = ["seat_acc_z", "chassis_acc_pitch", "front_tyre_dynamic_load"]
+    strut = pt["case"] == "IV"  # (cases I-III have no strut)
+    chans = ["seat_acc_z", "chassis_acc_pitch", "front_tyre_dynamic_load"] + (
+        ["strut_deflection"] if strut else [])
     res = tr.simulate(params, road, v, case=pt["case"], valve9=pt["valve9"], channels=chans,
                       states=False)
     sel = (res.time >= settle) & (res.time < (2.0 + length) / v)
     seat = comfort.weight(res["seat_acc_z"], res.fs, "Wk")[sel]
     return {"seat_wk_rms": math.sqrt(float(np.mean(seat ** 2))),
             "chassis_acc_pitch_rms": float(np.std(res["chassis_acc_pitch"][sel])),
-            "front_tyre_dynamic_load_rms": float(np.std(res["front_tyre_dynamic_load"][sel]))}
+            "front_tyre_dynamic_load_rms": float(np.std(res["front_tyre_dynamic_load"][sel])),
+            "strut_deflection_rms": (float(np.std(res["strut_deflection"][sel])) if strut
+                                     else math.nan)}
 
 
 def evaluate(pts, seeds: int, duration: float, jobs: int) -> list[dict]:
@@ -139,7 +144,7 @@ def evaluate(pts, seeds: int, duration: float, jobs: int) -> list[dict]:
         row["gas"] = eq.gas_stiffness_ratio
         for m in METRICS:
             x = np.array([r[m] for r in mine])
-            row[m] = s.metrics[m] / x.mean() - 1.0
+            row[m] = s.metrics.get(m, math.nan) / x.mean() - 1.0
             row[f"{m}_se"] = x.std(ddof=1) / math.sqrt(len(x)) / x.mean()
         out.append(row)
     return out
@@ -148,10 +153,12 @@ def evaluate(pts, seeds: int, duration: float, jobs: int) -> list[dict]:
 def table(rows) -> str:
     """The map as a Markdown table (errors and standard errors in per cent)."""
     head = ("| set-up | class | v [m/s] | valve 9 | seat Wk [%] | pitch [%] | front tyre [%] | "
-            "P max [-] | presliding [-] | valid | friction ratio [-] | tyres valid |")
-    lines = [head, "|" + "---|" * 12]
+            "strut deflection [%] | P max [-] | presliding [-] | valid | friction ratio [-] | "
+            "tyres valid |")
+    lines = [head, "|" + "---|" * 13]
     for r in rows:
-        cells = [f"{100 * r[m]:+.1f} ({100 * r[m + '_se']:.1f})" for m in METRICS]
+        cells = [f"{100 * r[m]:+.1f} ({100 * r[m + '_se']:.1f})" if math.isfinite(r[m]) else "-"
+                 for m in METRICS]
         lines.append(f"| {r['label']} | {r['cls']} | {r['speed']:g} | {r['valve9']} | "
                      + " | ".join(cells)
                      + f" | {r['p_max']:.1e} | {r['presliding']:.3f} | "
@@ -166,7 +173,8 @@ def summary(rows) -> str:
         sel = [r for r in rows if r["valid"] == flag]
         if not sel:
             continue
-        worst = {m: max(abs(r[m]) for r in sel) for m in METRICS}
+        worst = {m: max((abs(r[m]) for r in sel if math.isfinite(r[m])), default=math.nan)
+                 for m in METRICS}
         lines.append(f"flag {'clear' if flag else 'raised'} ({len(sel)} points): largest |error| "
                      + ", ".join(f"{SHORT[m]} {100 * worst[m]:.1f} %" for m in METRICS))
         seat = sorted(sel, key=lambda r: -abs(r["seat_wk_rms"]))[:3]

@@ -119,8 +119,9 @@ OPTIONS = {
     "valve_bandwidth": ("control options", ["--valve-bandwidth"], dict(
         metavar="F", help="the valves' bandwidth ('20 Hz'); default 20 Hz")),
     "valve10": ("control options", ["--valve10"], dict(
-        choices=("open", "closed"), help="valve 10 with its extra accumulator C (0.5 L, 6 MPa), "
-        "held open (a softer axle) or closed (docs/model.md section 16)")),
+        choices=("open", "closed"), help="valve 10 with its extra accumulator C (0.5 L at "
+        "accumulator A's precharge), held open (a softer axle) or closed (docs/model.md "
+        "section 16)")),
     "levelling": ("control options", ["--levelling"], dict(
         action="store_true", help="level control: a pump keeps the strut at its level "
                                   "(docs/model.md section 16); needs case IV")),

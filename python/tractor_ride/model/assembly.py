@@ -116,6 +116,10 @@ def _initial_state(model: Assembled, offsets) -> np.ndarray | None:
             raise ModelError(f"initial_state: unknown state {name!r}; allowed {', '.join(names)}")
         v = float(value) if isinstance(value, (int, float, np.number)) and not isinstance(value, bool) \
             else math.nan
+        if isinstance(value, str):
+            raise ModelError(f"initial_state: {name} = {value!r}: give the offset as a number in "
+                             f"the state's SI unit (m, rad, m/s, rad/s, m^3, as "
+                             f"tr.model.STATE_NAMES describes); text with a unit is not read here")
         if not math.isfinite(v):
             raise ModelError(f"initial_state: {name} = {value!r} must be finite")
         y[names.index(name)] += v

@@ -182,8 +182,9 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
         Integration method and tolerances; default ``SolverOptions()`` (``method="auto"``, the
         default accuracy for time histories; docs/model.md section 8).
     initial_state : mapping, optional
-        Offsets from the static equilibrium by state name (``{"chassis_vel_z": 0.1}`` [SI]);
-        default: start at rest in the equilibrium.
+        Offsets from the static equilibrium by state name (``{"chassis_vel_z": 0.1}``), as
+        numbers in the state's SI unit (text with a unit is refused here: the states carry no
+        unit of their own); default: start at rest in the equilibrium.
     channels : sequence of str, optional
         Channels to record (names of ``CHANNELS``; default all of the configuration). A
         selection within the lean set of the core (accelerations, tyre loads, strut travel:
