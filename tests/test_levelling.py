@@ -149,6 +149,10 @@ def test_a_relief_below_the_rest_pressure_is_refused_and_the_rate_recorded_is_th
     # strut stayed 12 mm down after a 3-kN load, without a word)
     with pytest.raises(ParameterError, match="at or below accumulator A's pressure at rest"):
         tr.simulate(None, FLAT, 2.0, levelling=control.Levelling(relief="5 MPa"), **RUN)
+    # an unlevelled start in text with a unit: refused with the reason (it said "must be finite")
+    with pytest.raises(ModelError, match="SI unit"):
+        tr.simulate(None, FLAT, 2.0, levelling=control.Levelling(),
+                    initial_state={"accumulator_a_volume": "0.05 L"}, **RUN)
     # with a controller the pump updates at the controller's rate, and meta says so
     res = tr.simulate(None, FLAT, 2.0, case="IV", duration=3.0, levelling=control.Levelling(),
                       control=control.Control(control.Passive(1.0), rate="1 Hz"))

@@ -391,3 +391,16 @@ def test_the_suspension_seat_is_refused_in_the_frequency_domain():
     seat = tr.default_params().replace(**{"seat.model": "suspension"})
     with pytest.raises(ModelError, match="suspension seat"):
         tr.ride_spectrum(seat, "C", 2.0)
+
+
+def test_a_short_measured_profile_warns_that_its_spectrum_leaves_the_body_modes_out():
+    # rule "measured road spectrum band": synthetic-35m's Welch estimate starts at 0.457
+    # cycles/m, 0.91 Hz at 2 m/s (the seat Wk RMS 10 % and the pitch 17 % off the time domain's
+    # with the validity flag clear); synthetic-100m's at 0.16 cycles/m, 0.32 Hz, does not warn
+    import warnings
+
+    with pytest.warns(tr.PlausibilityWarning, match="0.914 Hz at 2 m/s"):
+        tr.ride_spectrum(None, tr.road.track("synthetic-35m"), 2.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tr.PlausibilityWarning)
+        tr.ride_spectrum(None, tr.road.track("synthetic-100m"), 2.0)

@@ -147,6 +147,15 @@ RULES: tuple[Rule, ...] = (
          "a stroke beyond what the linkage can reach stretches the rod's spring instead of "
          "raising the links (CF700: 150 mm raise the rod force to 1.04 times, 300 mm to 42 "
          "times, 268 kN)", "tr.simulate (the runs that record lift_rod_force)"),
+    Rule("measured road spectrum band", "the spectrum of a measured profile the frequency "
+                                        "domain takes (tr.ride_spectrum, spectral studies)",
+         "its lower band edge times the speed <= 0.5 Hz (the lower end of ISO 2631-1's Wk band)",
+         "warn",
+         "a profile's Welch estimate starts at 8 cycles over its segment (half the profile), so "
+         "a short profile's spectrum leaves out the long waves that bounce and pitch the body "
+         "(synthetic-35m at 2 m/s: from 0.91 Hz; the seat Wk RMS 10 % and the pitch RMS 17 % "
+         "off the time domain's on the same profile, with the validity flag clear)",
+         "tr.ride_spectrum and the spectral studies"),
     Rule("levelling hunts", "a run's levelling pump (tr.control.Levelling): the share of the "
                             "updates it runs at and the reversals of its direction",
          f"runs at most {LEVELLING_DUTY:.2g} of the run, or reverses fewer than "
