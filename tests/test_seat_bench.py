@@ -108,6 +108,21 @@ def test_a_record_sampled_faster_than_the_bench_folds_nothing_into_its_band():
     assert "anti_alias_cutoff" not in own.meta["table"]
 
 
+def test_a_peak_where_the_seat_does_not_follow_the_table_is_no_resonance():
+    # the suspension seat's resonance (1.0 Hz on a sine sweep) lies below ag2's band: its
+    # transmissibility's peak there (1.4-1.6 Hz, moving with fs) has a coherence of 0.58-0.91
+    # and warns; the linear seat on ag2 (coherence 1) and the sweep do not
+    import warnings
+
+    with pytest.warns(tr.PlausibilityWarning, match="not the seat's resonance"):
+        tr.seat.bench(SUSPENSION, "ag2", duration=30.0, seed=1).resonance
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tr.PlausibilityWarning)
+        f, _ = tr.seat.bench(P, "ag2", duration=30.0, seed=1).resonance
+        f_sweep, _ = tr.seat.bench(SUSPENSION, ("sweep", 0.5, 10.0, 1.0), duration=120.0).resonance
+    assert f == pytest.approx(3.6, abs=0.1) and f_sweep == pytest.approx(1.0, abs=0.1)
+
+
 def test_end_stop_impacts_are_counted():
     # a 10-Hz table of +-80 mm under a 1.4-Hz seat: the driver barely moves, so the seat
     # strikes both buffers (free travel 50 mm) on every cycle: two entries a cycle

@@ -116,13 +116,31 @@ class BenchResult:
         """The transmissibility's peak between 0.5 and 10 Hz where the table moves: its
         frequency [Hz] and modulus [-] (ISO 10326-1's resonance of the seat; a narrow-band
         input bounds it to its band, a sine sweep finds the seat's own)."""
+        from scipy import signal
+
         f, h = self.transmissibility()
         band = (f >= 0.5) & (f <= 10.0)
         if not band.any():
             raise ParameterError("the table's input has no content between 0.5 and 10 Hz: no "
                                  "resonance to find (use a sine sweep or a random input)")
         i = int(np.argmax(np.abs(h[band])))
-        return float(f[band][i]), float(np.abs(h[band][i]))
+        f_peak, h_peak = float(f[band][i]), float(np.abs(h[band][i]))
+        # the seat follows the table linearly there (coherence 1 for the linear seat on every
+        # input and for the suspension seat on a sweep), or the peak is no resonance: the
+        # suspension seat on ag1-ag3, its resonance (1.0 Hz on a sweep) below their band, gave
+        # peaks at 1.45-2.1 Hz of coherence 0.58-0.96 that moved with fs
+        n = len(self.table)
+        seg = min(n, int(round(20.0 * self.fs)))
+        fc, coh = signal.coherence(self.table, self.seat, self.fs, nperseg=seg)
+        c = float(coh[np.argmin(np.abs(fc - f_peak))])
+        if c < RESONANCE_COHERENCE:
+            from ..plausibility import warn
+
+            warn(f"the transmissibility's peak at {f_peak:.3g} Hz ({h_peak:.3g}) has a coherence "
+                 f"of {c:.2f}: the seat does not follow the table linearly there (buffer "
+                 f"strikes, or the seat's resonance outside the input's band), so it is not the "
+                 f"seat's resonance; a sine sweep finds that", stacklevel=3)
+        return f_peak, h_peak
 
     def passes(self, limit: float = EEC_78_764_LIMIT) -> bool:
         """Whether the seat's weighted acceleration is at most ``limit`` [m/s^2] (default the
@@ -172,6 +190,10 @@ def _table_from_run(res):
     fs = float(meta["fs"])
     return np.asarray(res.time), np.asarray(z), np.asarray(zd), np.gradient(np.asarray(zd), 1.0 / fs), fs
 
+
+#: Coherence between table and seat [-] below which :attr:`BenchResult.resonance` warns that
+#: its peak is no resonance.
+RESONANCE_COHERENCE = 0.99
 
 #: Cut-off of the low-pass a record sampled above the bench's rate passes before it is
 #: resampled, over the bench's Nyquist frequency [-] (:func:`_anti_alias`).
