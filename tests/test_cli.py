@@ -4,6 +4,10 @@ Runs in-process through ``cli.main([...])`` (fast) and once through the installe
 script (subprocess). Short roads and runs: a 10 m ISO 8608 road, 3 s at 200 Hz (at 2 m/s both
 axles reach the road: a shorter run warns, tractor_ride.plausibility; 200 Hz is above the
 178 Hz the Wk weighting needs).
+
+One file of about 900 lines: every subcommand's tests share the in-process runner, the small
+inputs and the one-line-error check, and read as the command's walk-through in its help's
+order; tests/test_cli_errors.py holds the bad input of every option.
 """
 
 from __future__ import annotations
