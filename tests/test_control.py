@@ -141,6 +141,11 @@ def test_the_mistakes_of_a_new_user_get_a_clear_word():
         tr.simulate(None, road, 2.0, duration=3.0, events=control.Lift)
     with pytest.raises(tr.SolverError, match="returned None"):
         tr.simulate(None, road, 2.0, duration=3.0, control=lambda t, s: None)
+    # valves of 1e-12 m^2 exhaust the work budget at once: the message names the valve
+    tiny = control.Valve(1e-12, 1e-11)
+    with pytest.raises(tr.SolverError, match="smallest valve area, valve5's 1e-12 m"):
+        tr.simulate(None, road, 2.0, duration=3.0, solver=tr.SolverOptions(max_steps=20000),
+                    control=control.Control(control.Skyhook(4000.0), valve5=tiny, valve7=tiny))
     with pytest.raises(ModelError, match="no equivalent linearisation"):
         tr.ride_spectrum(None, "D", 2.0, control=control.Skyhook(4000.0))
     # a dead time under half a period is applied as none (0.9 ms at 500 Hz gave the run without

@@ -138,3 +138,23 @@ def test_simulate_many_runs_a_controller_of_ones_own_one_run_at_a_time():
     runs = tr.simulate_many([None] * 4, ROAD, 2.0, case="IV", duration=DUR, control=law)
     values = [r.comfort()["seat_wk_rms"] for r in runs]
     assert len(set(values)) == 1
+
+
+def test_the_reports_control_section_compares_one_set_up_against_its_passive_axle():
+    # runs of another model, road or speed, or a first run that is not the passive axle, are
+    # refused (the section labelled whatever came first as the passive axle)
+    from tractor_ride.plots.report import Report
+    from tractor_ride.plots.report_sections import control_section
+
+    road = tr.road.iso8608("D", length=30.0, seed=3)
+    run = dict(case="IV", duration=3.0, fs=200.0)
+    passive = tr.simulate(None, road, 2.0, control=control.Passive(1.0), **run)
+    sky = tr.simulate(None, road, 2.0, control=control.Skyhook("8 kN s/m"), **run)
+    fast = tr.simulate(None, road, 3.0, control=control.Skyhook("8 kN s/m"), **run)
+    with pytest.raises(ParameterError, match="compare runs of one set-up"):
+        control_section(Report("x"), {"passive": passive, "skyhook": fast})
+    with pytest.raises(ParameterError, match="the passive axle"):
+        control_section(Report("x"), {"skyhook": sky, "passive": passive})
+    control_section(Report("x"), {"passive": passive, "skyhook": sky})
+
+

@@ -114,3 +114,20 @@ def test_a_manifest_that_is_not_one(tmp_path):
     f.write_bytes(b"\xff\xfe not toml")
     with pytest.raises(ParameterError, match=str(f)):
         provenance.load_manifest(f)
+
+
+def test_a_tracks_strips_and_wheel_inputs_duration_key_its_runs():
+    # two tracks of one mean strip (a mirrored track; one without roll) were one road to the
+    # store, so a spatial sweep reused the other track's roll; wheel inputs of another
+    # duration too
+    import dataclasses
+
+    from tractor_ride.provenance import road_sha256
+    from tractor_ride.road import Track
+
+    tt = tr.road.iso8608_two_track("C", length=20.0, seed=1)
+    flat_roll = Track.from_strips(tt.distance, tt.elevation, tt.elevation)
+    mirrored = Track.from_strips(tt.distance, tt.right, tt.left)
+    assert len({road_sha256(r) for r in (tt, flat_roll, mirrored)}) == 3
+    wi = tr.road.wheel_inputs(tr.road.iso8608("C", length=20.0, seed=1), 2.0, wheelbase=2.5)
+    assert road_sha256(wi) != road_sha256(dataclasses.replace(wi, duration=wi.duration / 2))

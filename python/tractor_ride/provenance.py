@@ -50,16 +50,24 @@ def utc_now() -> str:
 
 
 def road_sha256(road) -> str:
-    """SHA-256 of a road's ordinates (Profile: distance, elevation [m]; WheelInputs: dt, front,
-    rear): the key of the road in a study store and in a manifest. Cached per road object."""
+    """SHA-256 of everything of a road that fixes a run: the key of the road in a study store and
+    in a manifest. A Profile: distance and elevation [m]; a Track: distance and each strip (the
+    spatial model runs each under its own wheels, so two tracks of one mean differ); wheel
+    inputs: dt and duration [s] and each wheel's elevation (the four of two-track inputs).
+    Cached per road object."""
     try:
         return _ROAD_HASHES[road]
     except (KeyError, TypeError):
         pass
     h = hashlib.sha256(type(road).__name__.encode())
-    if hasattr(road, "front") and hasattr(road, "rear"):
-        h.update(repr(float(road.dt)).encode())
+    if hasattr(road, "front_left") and hasattr(road, "rear_right"):
+        h.update(repr((float(road.dt), float(road.duration))).encode())
+        arrays = (road.front_left, road.front_right, road.rear_left, road.rear_right)
+    elif hasattr(road, "front") and hasattr(road, "rear"):
+        h.update(repr((float(road.dt), float(road.duration))).encode())
         arrays = (road.front, road.rear)
+    elif hasattr(road, "left") and hasattr(road, "right") and hasattr(road, "distance"):
+        arrays = (road.distance, road.left, road.right)
     elif hasattr(road, "distance") and hasattr(road, "elevation"):
         arrays = (road.distance, road.elevation)
     else:

@@ -272,7 +272,11 @@ def simulate(params=None, road: Profile | WheelInputs | None = None, speed: floa
                                        solver, dur, sel, states, kind, y0,
                                        built.params["strut.accumulator_a_precharge"])
     except RuntimeError as exc:
-        raise _solver_error(exc) from None
+        err = _solver_error(exc)
+        if ctl is not None and err.quantity == "steps":
+            raise SolverError(f"{err}; {_small_valve_hint(ctl)}", time=err.time,
+                              quantity=err.quantity) from None
+        raise err from None
     res = _to_response(raw, built, road, inputs, fs, case, solver, _time.perf_counter() - t0, valve9)
     if events:
         res.meta["events"] = [{type(e).__name__: vars(e).copy()}
@@ -323,6 +327,16 @@ def _check_control(control, sw, initial_state):
     if not sw.get("orifice_losses", True):
         raise ModelError("control: the valves are orifices; the run has the orifice losses off")
     return ctl
+
+
+def _small_valve_hint(ctl) -> str:
+    """Why a controlled run may exhaust its work budget: its valves' smallest areas."""
+    valves = [(n, getattr(ctl, n)) for n in ("valve5", "valve7", "valve9") if getattr(ctl, n) is not None]
+    name, v = min(valves, key=lambda nv: nv[1].area_min)
+    return (f"a controlled run's smallest valve area, {name}'s {v.area_min:.3g} m^2, makes the "
+            f"strut stiff and the explicit steps small where the valve closes (the default "
+            f"Valve is 1-20 mm^2): give a larger area_min (solver method 'ark4' gets further, "
+            f"but slowly: 1 s of such a run took 4 minutes)")
 
 
 def _check_relief(lev, equilibrium):

@@ -116,7 +116,21 @@ def control_section(rep, runs) -> None:
     valve commands and strut travel over time."""
     import matplotlib.pyplot as plt
 
+    from ..errors import ParameterError
+
     first = next(iter(runs.values())).meta
+    # one comparison: the same assembly, road and speed, the first run the passive axle
+    for name, res in runs.items():
+        m = res.meta
+        if (m.get("model"), m.get("road"), m.get("speed")) != (first.get("model"), first.get("road"), first.get("speed")):
+            raise ParameterError(f"controlled runs: {name!r} is of model {m.get('model')!r} on "
+                                 f"{m.get('road')!r} at {m.get('speed')} m/s, the first of "
+                                 f"{first.get('model')!r} on {first.get('road')!r} at "
+                                 f"{first.get('speed')} m/s: compare runs of one set-up")
+    if (first.get("control") or {}).get("law") != "passive":
+        raise ParameterError("controlled runs: the first is the passive axle they are compared "
+                             "with (tr.control.Passive); it is "
+                             f"{(first.get('control') or {}).get('law', 'uncontrolled')!r}")
     described = []
     for name, res in runs.items():
         c = res.meta.get("control") or {}
