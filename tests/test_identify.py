@@ -150,6 +150,23 @@ def test_drop_test_cabin_mount_and_gravity_offset():
     assert rel(r.log_decrement.damping, MOUNT["c"]) < 0.05
 
 
+def test_drop_test_ignores_a_hang_at_rest_before_the_free_fall():
+    """The tyre hangs at rest (proper acceleration +g) for 0.3 s, falls 8 cm (0.13 s, 0) and
+    rings down: the release is not the impact (it was taken for it, and the damping came out
+    35 % low, 43 of its own standard deviations; the docs say the free fall is ignored)."""
+    k, c, m, fs = TYRE_R["k"], 8000.0, TYRE_R["m"], 500.0
+    h = 0.08
+    tc = 0.3 + math.sqrt(2.0 * h / G)
+    x = drop_record(k, c, m, fs=fs, dur=6.0, tc=tc, h=h, offset=G, noise=0.01, seed=0)
+    t = np.arange(x.size) / fs
+    x[t < 0.3] = G + 0.01 * np.abs(x - G).max() * np.random.default_rng(1).standard_normal(int(np.sum(t < 0.3)))
+    r = identify.drop_test(x, fs, f"{m} kg")
+    # (the impact index is where the signal has risen half way: within a quarter period)
+    assert tc <= r.meta["impact_index"] / fs < tc + 0.1
+    assert rel(r.fit.stiffness, k) < 0.01 and rel(r.fit.damping, c) < 0.01
+    assert rel(r.log_decrement.damping, c) < 0.02
+
+
 def test_drop_test_uncertainty_is_honest():
     """Over 20 seeds the reported standard uncertainty matches the observed scatter."""
     errs, stds = [], []

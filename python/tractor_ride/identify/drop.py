@@ -379,12 +379,23 @@ def drop_test(acc, fs=None, mass=None, *, channel: str | None = None, start=None
     else:
         i_lo = 0
     # the impact: the first sample that departs from the level at the start of the record
-    # (free fall, pre-trigger) by half the largest departure; everything before is ignored
+    # (free fall, pre-trigger) by half the largest departure; everything before is ignored. A
+    # record may hold two levels before it (the tyre hanging at rest, +g, then falling, 0):
+    # where the signal is flat again for 20 ms after a departure, that was the release, and
+    # the impact is looked for from the new level on
     seg0 = x[i_lo:]
-    lvl0 = float(np.median(seg0[:max(8, seg0.size // 50)]))
-    dev = np.abs(seg0 - lvl0)
-    i0 = i_lo + int(np.argmax(dev > 0.5 * dev.max()))
     check_clipping(seg0, name, lambda i: where(i_lo + i), ignore_leading=True)
+    i_start, flat = i_lo, max(8, int(round(0.02 * fs)))
+    for _ in range(3):
+        part = x[i_start:]
+        lvl0 = float(np.median(part[:max(8, part.size // 50)]))
+        dev = np.abs(part - lvl0)
+        i0 = i_start + int(np.argmax(dev > 0.5 * dev.max()))
+        after = x[i0 + 2:i0 + 2 + flat]
+        if after.size == flat and np.ptp(after) < 0.05 * dev.max():
+            i_start = i0 + 2
+            continue
+        break
     seg = x[i0:]
     if seg.size < 64:
         raise RecordError(
