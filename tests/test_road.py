@@ -54,6 +54,14 @@ def test_fit_follows_other_waviness(w):
     assert {f.road_class for f in fits} == {"D"}
 
 
+def test_fit_keeps_to_the_band_a_generated_road_holds():
+    # a class C road made to 1 cycle/m (a rear axle's enveloping) fitted to 2.83 read as class
+    # B with w = 7.6: beyond its band the PSD is the window's leakage; within it, class C
+    for n_max in (1.0, 1.6, 2.0):
+        fit = road.estimate_iso8608(road.iso8608("C", length=1000.0, n_max=n_max, seed=1))
+        assert fit.road_class == "C" and fit.band[1] == pytest.approx(n_max)
+        assert abs(fit.waviness - 2.0) < 0.15
+
 @pytest.mark.parametrize("cls", list("ABCDEFGH"))
 def test_class_of_a_100m_road(cls):
     p = road.iso8608(cls, length=100.0, seed=7)

@@ -255,8 +255,11 @@ def estimate_iso8608(profile: Profile, n_min: float = 0.011, n_max: float = 2.83
     bands (centres ``2^(m/3)`` cycles/m, edges ``x 2^(+-1/6)``) as ISO 8608 smooths spectra,
     and ``log10 Gd = log10 Gd(n0) - w log10(n / n0)`` is fitted by least squares with every
     band weighted alike. Bands are used whose centre lies in ``[n_min, n_max]``, above
-    ``8 / segment_length`` (where the Hann window's smoothing bias stays below about 2 %) and
-    below 0.8 times the Nyquist frequency.
+    ``8 / segment_length`` (where the Hann window's smoothing bias stays below about 2 %),
+    below 0.8 times the Nyquist frequency and, for a profile made by :func:`iso8608` (its
+    ``meta["band"]``), within the band it holds: beyond it the PSD is the window's leakage (a
+    class C road made to 1 cycle/m read as class B, w = 7.6, when fitted to 2.83). A measured
+    profile that was low-passed needs ``n_max`` below its filter's cut-off.
 
     Parameters
     ----------
@@ -280,6 +283,9 @@ def estimate_iso8608(profile: Profile, n_min: float = 0.011, n_max: float = 2.83
     n, gd = profile_psd(profile, segment_length=segment_length)
     lo = max(n_min, 8.0 / segment_length)
     hi = min(n_max, 0.8 * 0.5 / profile.spacing)
+    band = (getattr(profile, "meta", None) or {}).get("band")
+    if band is not None:
+        lo, hi = max(lo, float(band[0])), min(hi, float(band[1]))
     m = np.arange(np.ceil(3 * np.log2(lo)), np.floor(3 * np.log2(hi)) + 1)
     centres, values = [], []
     for c in 2.0 ** (m / 3.0):
