@@ -309,7 +309,10 @@ def test_road_generate_inspect_estimate(capsys, tmp_path):
     assert code == 0, err
     assert "left, right" in out
     fit = pd.read_csv(tmp_path / "e" / "road_estimate_summary.csv", index_col=0)
-    assert fit.loc["ISO 8608 class", "value"] in list("ABCDEFGH")
+    # a two-strip road: the mean strip's class, named so (the mean of partly coherent strips is
+    # smoother than either), and each strip's own
+    assert fit.loc["ISO 8608 class (of the mean strip)", "value"] in list("ABCDEFGH")
+    assert {fit.loc[f"ISO 8608 class, {s} strip", "value"] for s in ("left", "right")} <= set("ABCDEFGH")
     # a generated road is a valid --road for a run
     code, _, err = run(capsys, "simulate", "--road", tmp_path / "road_generate.csv", "--duration",
                        "3", "--fs", "200", "--out", tmp_path / "s", "--no-figures")

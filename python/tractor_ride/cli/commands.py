@@ -345,11 +345,22 @@ def _road_summary(profile, fit=True):
     rows = {"name": profile.name, "length [m]": profile.length, "points": len(profile.distance),
             "spacing [m]": profile.spacing, "RMS [mm]": profile.rms * 1e3,
             "strips": "left, right" if getattr(profile, "left", None) is not None else "one"}
+    two = getattr(profile, "left", None) is not None
+    if two:  # the RMS above is the mean strip's; each strip's class below
+        rows["RMS [mm]"] = profile.rms * 1e3
+        rows = {("RMS of the mean strip [mm]" if k == "RMS [mm]" else k): v for k, v in rows.items()}
     if fit:
         f = estimate_iso8608(profile)
-        rows.update({"Gd(n0) [1e-6 m^3]": f.gd_n0 * 1e6, "waviness [-]": f.waviness,
+        mean = " (of the mean strip)" if two else ""
+        rows.update({f"Gd(n0){mean} [1e-6 m^3]": f.gd_n0 * 1e6, f"waviness{mean} [-]": f.waviness,
                      "fit band [cycles/m]": f"{f.band[0]:.3g}-{f.band[1]:.3g}",
-                     "ISO 8608 class": f.road_class})
+                     f"ISO 8608 class{mean}": f.road_class})
+        if two:
+            # the mean of partly coherent strips is smoother than either: each strip's own
+            for side in ("left", "right"):
+                g = estimate_iso8608(profile.strip(side))
+                rows.update({f"Gd(n0), {side} strip [1e-6 m^3]": g.gd_n0 * 1e6,
+                             f"ISO 8608 class, {side} strip": g.road_class})
     return pd.DataFrame({"value": [_cell(v) for v in rows.values()]},
                         index=pd.Index(list(rows), name="road"))
 
