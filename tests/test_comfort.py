@@ -289,3 +289,16 @@ def test_ride_summary_keys_and_values():
     ch.pop("cabin_floor_acc_z")
     with pytest.raises(ParameterError, match="cabin_floor_acc_z"):
         c.ride_summary(ch, FS)
+
+
+def test_records_of_different_lengths_are_refused():
+    # SEAT over a seat and a floor record of different lengths, and a three-axis exposure
+    # whose axes differ, gave numbers (the daily VDV took the duration of the last axis only)
+    fs = 200.0
+    t = np.arange(0.0, 10.0, 1 / fs)
+    a = np.sin(2 * np.pi * 4.0 * t)
+    with pytest.raises(ParameterError, match="one length"):
+        c.seat(a, a[: a.size // 2], fs)
+    ch = {"seat_acc_x": a[:1000], "seat_acc_y": a, "seat_acc_z": a}
+    with pytest.raises(ParameterError, match="one length"):
+        c.seat_exposure(ch, fs)

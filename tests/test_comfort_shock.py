@@ -350,3 +350,4 @@ def test_a_rate_and_a_daily_duration_may_be_given_with_their_units():
         tr.comfort.shock_exposure(acc, fs, daily_duration="4 m")
     with pytest.raises(ParameterError, match="expected a number"):
         tr.comfort.shock_exposure(acc, None)
+

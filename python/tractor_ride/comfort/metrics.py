@@ -232,6 +232,10 @@ def seat(seat_acc, floor_acc, fs: float, name: str = "Wk", method: str = "rms") 
     """
     if method not in ("rms", "vdv"):
         raise ParameterError(f"method = {method!r}: allowed 'rms' or 'vdv'")
+    n_seat, n_floor = np.size(seat_acc), np.size(floor_acc)
+    if n_seat != n_floor:
+        raise ParameterError(f"seat_acc has {n_seat} samples and floor_acc {n_floor}: SEAT "
+                             f"compares the two over one period, so give records of one length")
     metric = weighted_rms if method == "rms" else vdv
     den = metric(floor_acc, fs, name)
     if den == 0.0:

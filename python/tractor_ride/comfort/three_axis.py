@@ -111,6 +111,10 @@ def seat_exposure(channels: Mapping[str, np.ndarray], fs: float, *,
     n_samples = None
     for ax in _AXES:
         a = _as_signal(channels[names[ax]], names[ax])
+        if n_samples is not None and a.size != n_samples:
+            raise ParameterError(f"channels: {names[ax]} has {a.size} samples, the axis before "
+                                 f"it {n_samples}: the three axes are one exposure, so give "
+                                 f"records of one length")
         n_samples = a.size
         w = weight(a, fs, AXIS_WEIGHTINGS[ax])
         aw[ax] = _rms(w)
