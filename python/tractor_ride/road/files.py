@@ -20,7 +20,8 @@ from the header line: the first of ``,`` ``;`` tab found, else whitespace)::
 * Column names, case-insensitive: distance ``distance``, ``x``, ``s``, ``position``,
   ``chainage``, ``station``; elevation (measured profiles) ``elevation``, ``z``, ``height``,
   ``h``, ``profile``; strips (tracks) ``left``/``right``, also ``z_left``, ``left_elevation``,
-  ``elevation_left`` and so on. Other columns are read (they must be numbers) and ignored.
+  ``elevation_left`` and so on. Other columns are read and ignored: they must be numbers, and
+  a unit in their header must be a length's (a ``speed [m/s]`` column is refused).
 * Each following line is one point; every column a finite number. Distances increase strictly.
 
 Every problem raises :class:`~tractor_ride.errors.RoadError` with a message
