@@ -167,15 +167,16 @@ def cases(params, road, speed, *, valve9="closed", cases: Sequence[str] = ("I", 
     solver = _check_solver(solver)
     road = _check_road(road)
     p = _base_params(params)
-    _check_size(road, speed, p, duration, fs, _columns(None, True), runs=len(names))
-    # the checks that do not depend on the case, once before the runs (a too-long duration,
-    # a run that never reaches the road): one error, not one per case
     from ..model.checks import check_inputs
     from ..model.configuration import _model_kind
     from ..model import delay_base
     from ..road import wheel_inputs
 
     kind = _model_kind(model)
+    # (the spatial model's outputs are larger: sized as such)
+    _check_size(road, speed, p, duration, fs, _columns(None, True, kind), runs=len(names), model=kind)
+    # the checks that do not depend on the case, once before the runs (a too-long duration,
+    # a run that never reaches the road): one error, not one per case
     with warnings.catch_warnings():  # its warnings come with each run
         warnings.simplefilter("ignore", PlausibilityWarning)
         check_inputs(road, speed, duration, delay_base(p), fs, kind, stacklevel=3)
