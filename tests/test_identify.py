@@ -508,3 +508,17 @@ def test_plots_return_matplotlib_objects():
     fitted = ax.lines[1].get_ydata()
     assert np.sqrt(np.mean((fitted - F) ** 2)) < 0.05 * np.std(F)
     plt.close("all")
+
+
+def test_records_with_semicolons_tabs_and_mm_per_s2_are_read_alike(tmp_path):
+    # a data logger's export: semicolon or tab separated, accelerations in mm/s^2 or cm/s^2;
+    # both readers (the rig's and the comfort records') read it the same, to SI
+    from tractor_ride.comfort.records import load_record
+
+    rows = [(0.0, 100.0), (0.01, 200.0), (0.02, 300.0)]
+    for sep, unit, f in ((";", "mm/s^2", 1e-3), ("\t", "cm/s^2", 1e-2)):
+        p = tmp_path / f"r{len(sep)}{unit[0]}.csv"
+        p.write_text(f"time [s]{sep}acc [{unit}]\n" + "".join(f"{t}{sep}{a}\n" for t, a in rows))
+        expected = np.array([a for _, a in rows]) * f
+        np.testing.assert_allclose(identify.read_record(p).channels["acc"], expected)
+        np.testing.assert_allclose(load_record(p)[1]["acc"], expected)

@@ -36,7 +36,7 @@ DIMENSIONS: dict[str, dict[str, float]] = {
     "inertia": {"kgm2": 1.0, "kg*m2": 1.0},
     "angle": {"rad": 1.0, "deg": math.pi / 180.0, "mrad": 1e-3},
     "velocity": {"m/s": 1.0, "mm/s": 1e-3, "km/h": 1.0 / 3.6, "cm/s": 1e-2},
-    "acceleration": {"m/s2": 1.0},
+    "acceleration": {"m/s2": 1.0, "mm/s2": 1e-3, "cm/s2": 1e-2},
     "time": {"s": 1.0, "ms": 1e-3, "min": 60.0, "h": 3600.0},
     "frequency": {"Hz": 1.0, "kHz": 1e3, "1/s": 1.0},
     "density": {"kg/m3": 1.0, "g/cm3": 1e3, "kg/l": 1e3, "kg/L": 1e3},

@@ -186,7 +186,12 @@ def load_record(path, *, with_units: bool = False, known_units=None):
         text = p.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as exc:
         raise RecordError(f"{p}: cannot be read ({exc})") from None
-    rows = [(i + 1, r) for i, r in enumerate(csv.reader(text.splitlines()))
+    lines = text.splitlines()
+    first = next((ln for ln in lines if ln.strip() and not ln.lstrip().startswith("#")), "")
+    # a semicolon or a tab where the header holds those and no comma (as rig records are read)
+    delim = ";" if ("," not in first and ";" in first) else (
+        "\t" if ("," not in first and "\t" in first) else ",")
+    rows = [(i + 1, r) for i, r in enumerate(csv.reader(lines, delimiter=delim))
             if r and not r[0].lstrip().startswith("#") and any(c.strip() for c in r)]
     if not rows:
         raise RecordError(f"{p}: no header line (expected 'time [s],<channel> [<unit>],...')")

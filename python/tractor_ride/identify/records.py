@@ -143,10 +143,22 @@ def _infer_dimension(unit: str, name: str) -> tuple[str, float]:
     raise UnitError(f"unit {unit!r} of channel {name!r} is not a known unit")
 
 
-def _cells(src: str, line: int, text: str) -> list[str]:
+def _delimiter_of(header: str) -> str:
+    """The field separator of a CSV table from its header line: a semicolon or a tab where the
+    header holds those and no comma (the exports of spreadsheets and data loggers that write
+    decimal commas), else a comma."""
+    if "," not in header:
+        if ";" in header:
+            return ";"
+        if "\t" in header:
+            return "\t"
+    return ","
+
+
+def _cells(src: str, line: int, text: str, delimiter: str = ",") -> list[str]:
     """The cells of one CSV line, or a RecordError naming the file and line."""
     try:
-        return next(csv.reader([text]))
+        return next(csv.reader([text], delimiter=delimiter))
     except csv.Error as exc:
         raise RecordError(f"{src}:line {line}: not a CSV line ({exc})") from None
 
@@ -199,7 +211,8 @@ def read_record(path, dimensions: Mapping[str, str] | None = None) -> RigRecord:
     if not rows:
         raise RecordError(f"{src}: empty file, expected a header such as 'time [s],acc [m/s^2]'")
     hline, htext = rows[0]
-    header = _cells(src, hline, htext)
+    delim = _delimiter_of(htext)
+    header = _cells(src, hline, htext, delim)
     names, factors, dims = [], [], []
     for col, cell in enumerate(header):
         m = _HEADER_CELL.match(cell)
@@ -235,7 +248,7 @@ def read_record(path, dimensions: Mapping[str, str] | None = None) -> RigRecord:
     data = np.empty((len(rows) - 1, ncol))
     lines = np.empty(len(rows) - 1, dtype=int)
     for r, (lineno, line) in enumerate(rows[1:]):
-        fields = _cells(src, lineno, line)
+        fields = _cells(src, lineno, line, delim)
         if len(fields) != ncol:
             raise RecordError(
                 f"{src}:line {lineno}: {len(fields)} fields, the header has {ncol} "
