@@ -352,7 +352,7 @@ def optimise(params, road, speed, *, variables: Mapping[str, Any] | None = None,
         warn(f"no design of the {len(history)} evaluated has its spectral flag {flag!r} clear "
              f"(the flag that judges {', '.join(objectives)}): the equivalent linearisation's "
              f"values are not to be trusted there, so the front is empty; the history holds "
-             f"them, and method='time' runs the designs in the time domain", stacklevel=2)
+             f"them, and method='time' runs the designs in the time domain", stacklevel=3)
     cols = list(spec) + objectives
     table = front[cols + [c for c in ("hash",) if c in front]] if not front.empty else \
         pd.DataFrame(columns=cols + ["hash"])
