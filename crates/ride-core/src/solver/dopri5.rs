@@ -118,16 +118,7 @@ pub fn integrate<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), Solve
         if e <= 1.0 {
             check_finite(sys, t + h, &y1, "state")?;
             check_finite(sys, t + h, &k7, "derivative")?;
-            // dense output coefficients
-            for i in 0..n {
-                let ydiff = y1[i] - y[i];
-                let bspl = h * k1[i] - ydiff;
-                rc[i] = y[i];
-                rc[n + i] = ydiff;
-                rc[2 * n + i] = bspl;
-                rc[3 * n + i] = ydiff - h * k7[i] - bspl;
-                rc[4 * n + i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
-            }
+            dense_coefficients(&mut rc, h, &y, &y1, [&k1, &k3, &k4, &k5, &k6, &k7]);
             let verdict = if sw.active() {
                 sw.check(sys, t, h, &y1, |th, out| {
                     let th1 = 1.0 - th;
@@ -319,6 +310,29 @@ fn steps<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError>>(
     steps_on(sys, t_end, t_out, next_out, opts, land, stats, output, control, sw, st, &mut y[..n], &mut y1[..n], &mut k1[..n], &mut k7[..n], &mut k2[..n], &mut k3[..n], &mut k4[..n], &mut k5[..n], &mut k6[..n], &mut yt[..n], &mut err[..n], &mut rc[..5 * n], &mut yi[..n], &mut ypi[..n])
 }
 
+/// The five coefficient rows of the continuous extension of an accepted step of `h` [s] from
+/// `y` to `y1` into `rc` (5 n): y, y1 - y, h k1 - (y1 - y), the rest of the cubic Hermite part
+/// and the fifth-order correction from the stages `k` = [k1, k3, k4, k5, k6, k7] (Hairer,
+/// Norsett and Wanner, vol. I, II.6). Inlined into both step loops, as [`dense_output`].
+#[inline(always)]
+fn dense_coefficients(rc: &mut [f64], h: f64, y: &[f64], y1: &[f64], k: [&[f64]; 6]) {
+    let n = y.len();
+    let [k1, k3, k4, k5, k6, k7] = k;
+    let (rc0, rest) = rc.split_at_mut(n);
+    let (rc1, rest) = rest.split_at_mut(n);
+    let (rc2, rest) = rest.split_at_mut(n);
+    let (rc3, rc4) = rest.split_at_mut(n);
+    for i in 0..n {
+        let ydiff = y1[i] - y[i];
+        let bspl = h * k1[i] - ydiff;
+        rc0[i] = y[i];
+        rc1[i] = ydiff;
+        rc2[i] = bspl;
+        rc3[i] = ydiff - h * k7[i] - bspl;
+        rc4[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+    }
+}
+
 /// The continuous extension at `th` (0-1 of the step) into `yi`, and its derivative on the
 /// states `dyn_range` into `ypi` (`inv_h` = 1/h): `u = r0 + th (r1 + th1 (r2 + th (r3 + th1
 /// r4)))` with th1 = 1 - th, `rc` the five coefficient rows of n (Hairer, Norsett and Wanner,
@@ -387,16 +401,7 @@ fn steps_on<S: OdeSystem, F: FnMut(f64, &[f64], &[f64]) -> Result<(), SolveError
         if e <= 1.0 {
             check_finite(sys, t0 + hs, y1, "state")?;
             check_finite(sys, t0 + hs, k7, "derivative")?;
-            // dense output coefficients
-            for i in 0..n {
-                let ydiff = y1[i] - y[i];
-                let bspl = hs * k1[i] - ydiff;
-                rc[i] = y[i];
-                rc[n + i] = ydiff;
-                rc[2 * n + i] = bspl;
-                rc[3 * n + i] = ydiff - hs * k7[i] - bspl;
-                rc[4 * n + i] = hs * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
-            }
+            dense_coefficients(rc, hs, y, y1, [k1, k3, k4, k5, k6, k7]);
             let verdict = if sw.active() {
                 let rc = &*rc;
                 sw.check(sys, t0, hs, y1, |th, out| {
