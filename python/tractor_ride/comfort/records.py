@@ -188,9 +188,9 @@ def load_record(path, *, with_units: bool = False, known_units=None):
         raise RecordError(f"{p}: cannot be read ({exc})") from None
     lines = text.splitlines()
     first = next((ln for ln in lines if ln.strip() and not ln.lstrip().startswith("#")), "")
-    # a semicolon or a tab where the header holds those and no comma (as rig records are read)
-    delim = ";" if ("," not in first and ";" in first) else (
-        "\t" if ("," not in first and "\t" in first) else ",")
+    # the header's separator: a comma, else a semicolon, else a tab (road files' rule,
+    # road/files.py; the exports of loggers that write decimal commas)
+    delim = next((c for c in (",", ";", "\t") if c in first), ",")
     rows = [(i + 1, r) for i, r in enumerate(csv.reader(lines, delimiter=delim))
             if r and not r[0].lstrip().startswith("#") and any(c.strip() for c in r)]
     if not rows:

@@ -143,18 +143,6 @@ def _infer_dimension(unit: str, name: str) -> tuple[str, float]:
     raise UnitError(f"unit {unit!r} of channel {name!r} is not a known unit")
 
 
-def _delimiter_of(header: str) -> str:
-    """The field separator of a CSV table from its header line: a semicolon or a tab where the
-    header holds those and no comma (the exports of spreadsheets and data loggers that write
-    decimal commas), else a comma."""
-    if "," not in header:
-        if ";" in header:
-            return ";"
-        if "\t" in header:
-            return "\t"
-    return ","
-
-
 def _cells(src: str, line: int, text: str, delimiter: str = ",") -> list[str]:
     """The cells of one CSV line, or a RecordError naming the file and line."""
     try:
@@ -211,7 +199,9 @@ def read_record(path, dimensions: Mapping[str, str] | None = None) -> RigRecord:
     if not rows:
         raise RecordError(f"{src}: empty file, expected a header such as 'time [s],acc [m/s^2]'")
     hline, htext = rows[0]
-    delim = _delimiter_of(htext)
+    # the header's separator: a comma, else a semicolon, else a tab (road files' rule,
+    # road/files.py; the exports of loggers that write decimal commas)
+    delim = next((c for c in (",", ";", "\t") if c in htext), ",")
     header = _cells(src, hline, htext, delim)
     names, factors, dims = [], [], []
     for col, cell in enumerate(header):
