@@ -24,7 +24,8 @@ from dataclasses import dataclass
 from .errors import PlausibilityWarning
 from .units import DIMENSIONS, SI_UNIT
 
-__all__ = ["Rule", "RULES", "TYRE_LOAD_FACTOR", "LIFT_FORCE_FACTOR", "LEVELLING_DUTY",
+__all__ = ["Rule", "RULES", "TYRE_LOAD_FACTOR", "LIFT_FORCE_FACTOR", "MEASURED_SPECTRUM_LOW_EDGE",
+           "LEVELLING_DUTY",
            "LEVELLING_REVERSALS", "ROAD_SLOPE_MAX", "ROAD_GD_MAX",
            "NO_MOTION_RATIO", "warn", "lowest_rate", "probable_units", "unit_hint",
            "is_motionless", "rules_table"]
@@ -35,6 +36,9 @@ TYRE_LOAD_FACTOR = 4.0
 #: Peak lift-rod force over its static force, in a run with a lift, above which it warns [-]
 #: (:data:`RULES`).
 LIFT_FORCE_FACTOR = 4.0
+#: Frequency [Hz] above which a measured road spectrum's lower band edge, at the run's speed,
+#: warns: the lower end of ISO 2631-1's Wk band, below a tractor's body modes (:data:`RULES`).
+MEASURED_SPECTRUM_LOW_EDGE = 0.5
 #: Share of a run's updates at which a levelling pump runs, above which (with
 #: :data:`LEVELLING_REVERSALS` reversals or more) the loop is taken to hunt [-] (:data:`RULES`).
 LEVELLING_DUTY = 1.0 / 3.0
@@ -149,7 +153,8 @@ RULES: tuple[Rule, ...] = (
          "times, 268 kN)", "tr.simulate (the runs that record lift_rod_force)"),
     Rule("measured road spectrum band", "the spectrum of a measured profile the frequency "
                                         "domain takes (tr.ride_spectrum, spectral studies)",
-         "its lower band edge times the speed <= 0.5 Hz (the lower end of ISO 2631-1's Wk band)",
+         f"its lower band edge times the speed <= {MEASURED_SPECTRUM_LOW_EDGE:g} Hz (the lower end "
+         f"of ISO 2631-1's Wk band)",
          "warn",
          "a profile's Welch estimate starts at 8 cycles over its segment (half the profile), so "
          "a short profile's spectrum leaves out the long waves that bounce and pitch the body "

@@ -27,10 +27,6 @@ from .grid import frequency_grid
 from .metrics import spectral_metrics
 from .result import RideSpectrum
 from .roads import _for_model
-
-#: Frequency [Hz] above which a measured road spectrum's lower band edge, at the run's speed,
-#: warns: the lower end of ISO 2631-1's Wk band (0.5 Hz), below a tractor's body modes.
-MEASURED_LOW_EDGE = 0.5
 from .transfer import _psd, _reduce
 
 __all__ = ["ride_spectrum"]
@@ -160,10 +156,11 @@ def ride_spectrum(params=None, road="C", speed: float = 2.0, *, case="IV", model
     if kind not in MODELS:
         raise ModelError(f"model = {model!r}: allowed {', '.join(map(repr, MODELS))}")
     spec = _for_model(road, kind)
-    if spec.table is not None and v * spec.band[0] > MEASURED_LOW_EDGE:
+    from ..plausibility import MEASURED_SPECTRUM_LOW_EDGE, warn
+
+    if spec.table is not None and v * spec.band[0] > MEASURED_SPECTRUM_LOW_EDGE:
         # a measured profile's Welch PSD starts at 8 over its segment length: a short profile
         # leaves the body's modes out of the road's spectrum
-        from ..plausibility import warn
 
         warn(f"the road's measured spectrum ({spec.name}) begins at {spec.band[0]:.3g} "
              f"cycles/m, {v * spec.band[0]:.3g} Hz at {v:g} m/s (a profile's Welch estimate "
